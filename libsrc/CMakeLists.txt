@@ -1,0 +1,19 @@
+# One shared library, built from one object library per module so that a module
+# (and its unit tests) compiles on its own while another is being edited.
+set(OP_MODULES core particles io)
+
+configure_file(core/Version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Version.hpp @ONLY)
+
+add_library(op_usage INTERFACE)
+target_include_directories(op_usage INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(op_usage INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX Boost::program_options)
+
+add_library(oceanParticles SHARED)
+target_link_libraries(oceanParticles PUBLIC op_usage)
+foreach(module IN LISTS OP_MODULES)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  add_library(op_${module} OBJECT ${sources})
+  target_link_libraries(op_${module} PUBLIC op_usage)
+  target_sources(oceanParticles PRIVATE $<TARGET_OBJECTS:op_${module}>)
+endforeach()
+install(TARGETS oceanParticles LIBRARY DESTINATION ${OP_INSTALL_LIB})

@@ -1,0 +1,37 @@
+# Unit tests: one Catch2 executable per library module (test/unit/<module>/*.cpp), each ctest case labelled
+# "fast" unless its Catch2 tags contain [long]. Validation tests of the tutorials are added by test/validation.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(op_catch_main STATIC unit/CatchMain.cpp)
+target_link_libraries(op_catch_main PUBLIC Catch2::Catch2)
+
+# Modules a module's tests need, in dependency order.
+set(OP_TEST_DEPS_core core)
+set(OP_TEST_DEPS_particles core particles)
+set(OP_TEST_DEPS_io core particles io)
+
+foreach(module core particles io)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/*.cpp)
+  if(NOT test_sources)
+    continue()
+  endif()
+  set(exe unit_${module})
+  add_executable(${exe} ${test_sources})
+  foreach(dep IN LISTS OP_TEST_DEPS_${module})
+    target_link_libraries(${exe} PRIVATE op_${dep})
+  endforeach()
+  target_link_libraries(${exe} PRIVATE op_catch_main)
+  target_compile_definitions(${exe} PRIVATE OP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  catch_discover_tests(${exe} TEST_SPEC "~[long]" TEST_PREFIX "${module}: " PROPERTIES LABELS "fast;unit"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  catch_discover_tests(${exe} TEST_SPEC "[long]" TEST_PREFIX "${module} (long): " PROPERTIES LABELS "long;unit"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
