@@ -26,6 +26,11 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra)
+# g++ 12 reports false -Wrestrict/-Wstringop-overflow warnings inside libstdc++'s std::string at -O3 (GCC bugs
+# 105329, 105651); they are not in our code and would break -Werror builds.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow)
+endif()
 if(OP_WERROR)
   add_compile_options(-Werror)
 endif()

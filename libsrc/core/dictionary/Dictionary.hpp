@@ -44,6 +44,7 @@ class Dictionary;
 class Entry {
 public:
     const std::string& keyword() const { return keyword_; }
+    bool isPattern() const { return pattern_; }  // a quoted keyword, matched as a regular expression
     const SourcePos& pos() const { return pos_; }  // where the keyword was written
     int lastLine() const { return lastLine_; }      // line of the closing ';' or '}'
     bool isDict() const { return dict_ != nullptr; }
@@ -64,6 +65,7 @@ private:
     std::vector<Token> tokens_;
     std::unique_ptr<Dictionary> dict_;
     std::size_t beginOffset_ = 0, valueBeginOffset_ = 0, endOffset_ = 0;
+    bool pattern_ = false;
 };
 
 class Dictionary {
@@ -95,6 +97,7 @@ public:
     std::vector<std::string> keys() const;                 // in file order
     const std::vector<Entry>& entries() const;
     const Dictionary* parent() const;
+    const Dictionary* header() const;  // the FoamFile { } block of a file, if it had one
 
     // --- typed look-ups (mark the key used; errors name file, line, key path, expected and found) ---
     // Supported T: double, float, int, long, std::int64_t, std::size_t, bool (on/off, yes/no, true/false,
@@ -141,6 +144,9 @@ public:
 private:
     friend class DictionaryParser;
     struct Impl;
+    // Find a key for a look-up: records the request and marks the entry used.
+    const Entry* lookupIfPresent(const std::string& key) const;
+    const Entry& lookup(const std::string& key) const;  // throws, listing the keys present
     std::unique_ptr<Impl> impl_;
 };
 

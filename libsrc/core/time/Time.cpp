@@ -1,0 +1,282 @@
+#include "core/time/Time.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <sstream>
+
+#include "core/Error.hpp"
+
+namespace op {
+
+namespace {
+
+template <class E>
+E choice(const Dictionary& d, const std::string& key, const std::vector<std::string>& names, const std::string& def) {
+    const std::string v = d.getChoice(key, names, def);
+    return static_cast<E>(std::find(names.begin(), names.end(), v) - names.begin());
+}
+
+std::string exact(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+}  // namespace
+
+TimeControls TimeControls::read(const Dictionary& d) {
+    TimeControls c;
+    c.application = d.getOrDefault<std::string>("application", "");
+    c.startFrom = choice<StartFrom>(d, "startFrom", {"firstTime", "startTime", "latestTime"}, "latestTime");
+    c.startTime = d.getOrDefault<double>("startTime", 0.0);
+    c.stopAt = choice<StopAt>(d, "stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    c.endTime = d.get<double>("endTime");
+    c.deltaT = d.get<double>("deltaT", greaterThan(0));
+    c.writeControl = choice<WriteControl>(
+        d, "writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"}, "timeStep");
+    const std::string intervalKey = d.found("writeInterval") || !d.found("writeFrequency") ? "writeInterval" : "writeFrequency";
+    if (c.writeControl == WriteControl::timeStep) {
+        c.writeInterval = static_cast<double>(d.get<long>(intervalKey, atLeast(1)));
+    } else {
+        c.writeInterval = d.get<double>(intervalKey, greaterThan(0));
+    }
+    c.purgeWrite = d.getOrDefault<int>("purgeWrite", 0, atLeast(0));
+    c.binary = d.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "binary";
+    c.writePrecision = d.getOrDefault<int>("writePrecision", 6, between(1, 17));
+    if (d.found("writeCompression") && d.getOrDefault<bool>("writeCompression", false))
+        d.failAt("writeCompression", "compressed output is not supported; set writeCompression off");
+    c.timeFormat = choice<TimeFormat>(d, "timeFormat", {"general", "fixed", "scientific"}, "general");
+    c.timePrecision = d.getOrDefault<int>("timePrecision", 6, between(1, 17));
+    c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", false);
+    c.maxCo = d.getOrDefault<double>("maxCo", 1.0, greaterThan(0));
+    c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", 1e300, greaterThan(0));
+    c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
+    if (c.stopAt == StopAt::endTime && c.endTime < c.startTime && c.startFrom == StartFrom::startTime)
+        d.failAt("endTime", "endTime " + exact(c.endTime) + " is before startTime " + exact(c.startTime));
+    d.markUsed("functions");
+    d.checkUnused({"FoamFile", "functions"});
+    return c;
+}
+
+std::string formatTimeName(double t, TimeFormat format, int precision) {
+    std::ostringstream os;
+    if (format == TimeFormat::fixed) os.setf(std::ios::fixed, std::ios::floatfield);
+    else if (format == TimeFormat::scientific) os.setf(std::ios::scientific, std::ios::floatfield);
+    os.precision(precision);
+    if (std::abs(t) < 1e-14 * std::max(1.0, std::abs(t))) t = 0;  // avoid "-0" and round-off names like 1e-17
+    os << t;
+    return os.str();
+}
+
+std::vector<TimeDirectory> findTimeDirectories(const std::filesystem::path& caseDir) {
+    std::vector<TimeDirectory> dirs;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec)) {
+        if (!entry.is_directory()) continue;
+        const std::string name = entry.path().filename().string();
+        if (name.empty() || !(std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-' || name[0] == '.'))
+            continue;
+        char* end = nullptr;
+        const double v = std::strtod(name.c_str(), &end);
+        if (end != name.c_str() + name.size() || !std::isfinite(v)) continue;
+        dirs.push_back({v, name});
+    }
+    std::sort(dirs.begin(), dirs.end(), [](const TimeDirectory& a, const TimeDirectory& b) { return a.value < b.value; });
+    return dirs;
+}
+
+Time::Time(const std::filesystem::path& caseDir)
+    : caseDir_(caseDir), controlDictPath_(caseDir / "system" / "controlDict") {
+    if (!std::filesystem::is_regular_file(controlDictPath_))
+        throw InputError("cannot find " + controlDictPath_.string() + " (is the case directory right? use -case DIR)");
+    controlDict_ = Dictionary::fromFile(controlDictPath_);
+    applyControls(TimeControls::read(controlDict_));
+    controlDictMTime_ = std::filesystem::last_write_time(controlDictPath_);
+    selectStartTime();
+}
+
+Time::Time(const std::filesystem::path& caseDir, const TimeControls& controls)
+    : caseDir_(caseDir), controlDictPath_(caseDir / "system" / "controlDict") {
+    applyControls(controls);
+    selectStartTime();
+}
+
+void Time::applyControls(const TimeControls& c) {
+    controls_ = c;
+    timePrecision_ = std::max(timePrecision_, c.timePrecision);
+    clockStart_ = std::chrono::steady_clock::now();
+    cpuStart_ = cpuSeconds();
+}
+
+const Dictionary& Time::functions() const {
+    const Dictionary* f = controlDict_.subDictPtr("functions");
+    return f ? *f : emptyFunctions_;
+}
+
+void Time::selectStartTime() {
+    const auto dirs = findTimeDirectories(caseDir_);
+    double start = 0;
+    std::string name;
+    switch (controls_.startFrom) {
+        case StartFrom::firstTime:
+            if (!dirs.empty()) start = dirs.front().value, name = dirs.front().name;
+            break;
+        case StartFrom::latestTime:
+            if (!dirs.empty()) start = dirs.back().value, name = dirs.back().name;
+            break;
+        case StartFrom::startTime:
+            start = controls_.startTime;
+            for (const auto& d : dirs)
+                if (std::abs(d.value - start) <= 1e-12 * std::max(1.0, std::abs(start))) name = d.name;
+            break;
+    }
+    if (name.empty()) name = formatTimeName(start, controls_.timeFormat, timePrecision_);
+    startTimeName_ = name;
+    lastTimeName_ = name;
+    value_ = startTimeValue_ = timeOrigin_ = start;
+    deltaT_ = deltaT0_ = controls_.deltaT;
+    index_ = startIndex_ = 0;
+    writeTimeIndex_ = 0;
+    const auto restart = caseDir_ / name / "uniform" / "time";
+    if (std::filesystem::is_regular_file(restart)) readRestartDictionary(restart);
+}
+
+std::string Time::timeName() const { return formatTimeName(value_, controls_.timeFormat, timePrecision_); }
+
+bool Time::run() const {
+    if (stopRequested_) return false;
+    if (controls_.stopAt == StopAt::endTime || controls_.stopAt == StopAt::nextWrite)
+        return value_ < controls_.endTime - 0.5 * deltaT_;
+    return true;  // writeNow: one more step, which writes and ends
+}
+
+void Time::setDeltaT(double dt) {
+    if (!(dt > 0) || !std::isfinite(dt))
+        throw FatalError("time step " + exact(dt) + " at time " + exact(value_) + " is not a positive number");
+    dt = std::min(dt, controls_.maxDeltaT);
+    // Shorten the step so that a whole number of steps reaches the target exactly.
+    auto landOn = [&](double target) {
+        const double remaining = target - value_;
+        if (remaining <= 0) return;
+        const double n = std::ceil(remaining / dt - 1e-9);
+        if (n >= 1 && n < 1e15) dt = std::min(dt, remaining / n);
+    };
+    if (controls_.writeControl == WriteControl::adjustableRunTime)
+        landOn(timeOrigin_ + static_cast<double>(writeTimeIndex_ + 1) * controls_.writeInterval);
+    if (controls_.stopAt == StopAt::endTime) landOn(controls_.endTime);
+    deltaT_ = dt;
+}
+
+Time& Time::operator++() {
+    deltaT0_ = deltaT_;
+    value_ += deltaT_;
+    ++index_;
+    writeTime_ = false;
+
+    switch (controls_.writeControl) {
+        case WriteControl::timeStep:
+            writeTime_ = index_ % static_cast<long>(controls_.writeInterval) == 0;
+            break;
+        case WriteControl::runTime:
+        case WriteControl::adjustableRunTime: {
+            const long wi = static_cast<long>((value_ - timeOrigin_ + 0.5 * deltaT_) / controls_.writeInterval);
+            if (wi > writeTimeIndex_) writeTime_ = true, writeTimeIndex_ = wi;
+            break;
+        }
+        case WriteControl::clockTime:
+        case WriteControl::cpuTime: {
+            const double elapsed = controls_.writeControl == WriteControl::clockTime ? elapsedClockTime() : elapsedCpuTime();
+            const long wi = static_cast<long>(elapsed / controls_.writeInterval);
+            if (wi > writeTimeIndex_) writeTime_ = true, writeTimeIndex_ = wi;
+            break;
+        }
+    }
+    checkControlDictModified();
+    if (controls_.stopAt == StopAt::writeNow) writeTime_ = true, stopRequested_ = true;
+    if (controls_.stopAt == StopAt::noWriteNow) writeTime_ = false, stopRequested_ = true;
+    if (controls_.stopAt == StopAt::nextWrite && writeTime_) stopRequested_ = true;
+    if (endAfterThisWrite_) writeTime_ = true, stopRequested_ = true;
+    // The last step of a run always writes, so the run can be continued from where it ended.
+    if (!run() && !(controls_.stopAt == StopAt::noWriteNow)) writeTime_ = true;
+
+    if (writeTime_) {
+        // Never give two successive writes the same folder name.
+        while (timeName() == lastTimeName_ && timePrecision_ < 17) {
+            ++timePrecision_;
+            std::cout << "Increased the timePrecision from " << timePrecision_ - 1 << " to " << timePrecision_
+                      << " to distinguish between timeNames at time " << exact(value_) << "\n";
+        }
+        lastTimeName_ = timeName();
+    }
+    return *this;
+}
+
+void Time::writeAndEnd() { endAfterThisWrite_ = true; }
+
+void Time::checkControlDictModified() {
+    if (!controls_.runTimeModifiable || controlDict_.entries().empty()) return;
+    // Re-read at write times, and at most once a second otherwise so an edited stopAt takes effect soon.
+    const auto now = std::chrono::steady_clock::now();
+    if (!writeTime_ && now - lastModifiedCheck_ < std::chrono::seconds(1)) return;
+    lastModifiedCheck_ = now;
+    std::error_code ec;
+    const auto mtime = std::filesystem::last_write_time(controlDictPath_, ec);
+    if (ec || mtime == controlDictMTime_) return;
+    controlDictMTime_ = mtime;
+    try {
+        Dictionary fresh = Dictionary::fromFile(controlDictPath_);
+        TimeControls c = TimeControls::read(fresh);
+        c.startFrom = controls_.startFrom;
+        c.startTime = controls_.startTime;
+        if (!controls_.adjustTimeStep && c.deltaT != controls_.deltaT) deltaT_ = c.deltaT;
+        controls_ = c;
+        timePrecision_ = std::max(timePrecision_, c.timePrecision);
+        controlDict_ = std::move(fresh);
+        std::cout << "Re-reading controlDict (modified during the run)\n";
+    } catch (const InputError& e) {
+        std::cout << "--> WARNING: the modified controlDict is not valid and was ignored:\n    " << e.what() << "\n";
+    }
+}
+
+std::string Time::restartDictionary() const {
+    std::ostringstream os;
+    os << "FoamFile\n{\n    format      ascii;\n    class       dictionary;\n    location    \"" << timeName()
+       << "/uniform\";\n    object      time;\n}\n\n";
+    os << "value           " << exact(value_) << ";\n";
+    os << "name            \"" << timeName() << "\";\n";
+    os << "index           " << index_ << ";\n";
+    os << "deltaT          " << exact(deltaT_) << ";\n";
+    os << "deltaT0         " << exact(deltaT0_) << ";\n";
+    os << "writeTimeIndex  " << writeTimeIndex_ << ";\n";
+    os << "timeOrigin      " << exact(timeOrigin_) << ";\n";
+    os << "timePrecision   " << timePrecision_ << ";\n";
+    return os.str();
+}
+
+void Time::readRestartDictionary(const std::filesystem::path& file) {
+    const Dictionary d = Dictionary::fromFile(file);
+    value_ = startTimeValue_ = d.get<double>("value");
+    index_ = startIndex_ = d.get<long>("index");
+    const double storedDeltaT = d.get<double>("deltaT", greaterThan(0));
+    deltaT0_ = d.getOrDefault<double>("deltaT0", storedDeltaT);
+    if (controls_.adjustTimeStep) deltaT_ = storedDeltaT;
+    const WriteControl wc = controls_.writeControl;
+    const bool sameSchedule = wc == WriteControl::runTime || wc == WriteControl::adjustableRunTime;
+    writeTimeIndex_ = sameSchedule ? d.getOrDefault<long>("writeTimeIndex", 0) : 0;
+    timeOrigin_ = d.getOrDefault<double>("timeOrigin", value_);
+    timePrecision_ = std::max(timePrecision_, d.getOrDefault<int>("timePrecision", timePrecision_));
+    d.markUsed("name");
+}
+
+double Time::elapsedClockTime() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
+}
+
+double Time::elapsedCpuTime() const { return cpuSeconds() - cpuStart_; }
+
+}  // namespace op

@@ -1,0 +1,133 @@
+#include "io/case/CaseWriter.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "io/AtomicFile.hpp"
+#include "io/vtk/VtpReader.hpp"
+
+namespace op {
+
+template <int Dim>
+CaseWriter<Dim>::CaseWriter(const Time& time)
+    : caseDir_(time.caseDir()),
+      format_(time.controls().binary ? VtpFormat::binary : VtpFormat::ascii),
+      purgeWrite_(time.controls().purgeWrite),
+      startTime_(time.startTime()) {
+    loadSeries();
+}
+
+template <int Dim>
+CaseWriter<Dim>::CaseWriter(const std::filesystem::path& caseDir, VtpFormat format)
+    : caseDir_(caseDir), format_(format), purgeWrite_(0), startTime_(0) {
+    loadSeries();
+}
+
+template <int Dim>
+void CaseWriter<Dim>::loadSeries() {
+    const double after = std::nextafter(startTime_, std::numeric_limits<double>::infinity());
+    for (int k = 0; k < nParticleKinds; ++k) {
+        const auto path = caseDir_ / (std::string(particleKindNames[k]) + ".vtp.series");
+        if (!std::filesystem::exists(path)) continue;
+        SeriesFile s = SeriesFile::load(path);
+        const std::size_t before = s.entries().size();
+        s.truncateFrom(after);
+        if (s.entries().size() != before) s.write();
+        series_.emplace(k, std::move(s));
+    }
+}
+
+template <int Dim>
+SeriesFile& CaseWriter<Dim>::series(ParticleKind kind) {
+    const int k = static_cast<int>(kind);
+    auto it = series_.find(k);
+    if (it == series_.end())
+        it = series_.emplace(k, SeriesFile(caseDir_ / (std::string(particleKindNames[k]) + ".vtp.series"))).first;
+    return it->second;
+}
+
+template <int Dim>
+void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValue, const ParticleSet<Dim>& particles,
+                                  const std::string& uniformTime, bool replaceFolder) {
+    std::optional<AtomicDirectory> folder;
+    std::filesystem::path dir = caseDir_ / folderName;
+    if (replaceFolder) {
+        folder.emplace(dir);
+        dir = folder->path();
+    } else {
+        std::filesystem::create_directories(dir);
+    }
+    for (int k = 0; k < nParticleKinds; ++k) {
+        const auto kind = static_cast<ParticleKind>(k);
+        if (particles.count(kind) == 0) continue;
+        VtpWriteOptions options;
+        options.format = format_;
+        options.time = timeValue;
+        options.begin = particles.kindBegin(kind);
+        options.end = particles.kindEnd(kind);
+        writeVtp(dir / (std::string(kindName(kind)) + ".vtp"), particles, options);
+    }
+    if (!uniformTime.empty()) {
+        std::filesystem::create_directories(dir / "uniform");
+        writeFileAtomically(dir / "uniform" / "time", uniformTime);
+    }
+    if (folder) folder->commit();
+    for (int k = 0; k < nParticleKinds; ++k) {
+        const auto kind = static_cast<ParticleKind>(k);
+        if (particles.count(kind) == 0) continue;
+        SeriesFile& s = series(kind);
+        s.addEntry(folderName + "/" + kindName(kind) + ".vtp", timeValue);
+        s.write();
+    }
+}
+
+template <int Dim>
+void CaseWriter<Dim>::write(const Time& time, const ParticleSet<Dim>& particles) {
+    if (!particles.kindsSorted()) throw FatalError("internal: particles must be sorted by kind before writing");
+    const std::string name = time.timeName();
+    writeFolder(name, time.value(), particles, time.restartDictionary());
+    written_.push_back(name);
+    purge();
+}
+
+template <int Dim>
+void CaseWriter<Dim>::purge() {
+    if (purgeWrite_ <= 0) return;
+    while (static_cast<int>(written_.size()) > purgeWrite_) {
+        const std::string old = written_.front();
+        written_.pop_front();
+        for (auto& [k, s] : series_)
+            if (s.removeEntry(old + "/" + particleKindNames[k] + ".vtp")) s.write();
+        std::error_code ec;
+        std::filesystem::remove_all(caseDir_ / old, ec);
+    }
+}
+
+template <int Dim>
+ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::string& folderName) {
+    const auto folder = caseDir / folderName;
+    ParticleSet<Dim> set;
+    bool any = false;
+    for (int k = 0; k < nParticleKinds; ++k) {
+        const auto file = folder / (std::string(particleKindNames[k]) + ".vtp");
+        if (!std::filesystem::is_regular_file(file)) continue;
+        VtpReadOptions options;
+        options.append = any;
+        options.defaultKind = static_cast<ParticleKind>(k);
+        readVtp(file, set, options);
+        any = true;
+    }
+    if (!any)
+        throw InputError("no particle files (fluid.vtp, wall.vtp, solid.vtp, rigid.vtp) in " + folder.string() +
+                         "; run genParticles first");
+    set.sortByKind();
+    return set;
+}
+
+template class CaseWriter<2>;
+template class CaseWriter<3>;
+template ParticleSet<2> readCaseState<2>(const std::filesystem::path&, const std::string&);
+template ParticleSet<3> readCaseState<3>(const std::filesystem::path&, const std::string&);
+
+}  // namespace op

@@ -1,0 +1,67 @@
+#pragma once
+// Fills the regions of system/genParticlesDict with particles on one lattice (the blockMesh analogue).
+//
+// Usage (system/genParticlesDict):
+//   dimension   2;
+//   spacing     0.01;
+//   origin      (0 0);              // lattice anchor: particles sit at origin + (i + 1/2) spacing
+//   wallLayers  auto;               // auto: ceil(support radius / spacing), from `kernel`
+//   kernel      { type wendlandC2; hdx 1.41; }
+//   regions
+//   {
+//       walls { type tank; kind wall; min (0 0); max (4 3); openTop yes; }
+//       water { type box;  kind fluid; material water; min (0 0); max (1 2); fields { velocity (0 0); } }
+//   }
+// A lattice point belongs to the first region that contains it. `type points; file "x.csv";` imports a point set.
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/dictionary/Dictionary.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace op {
+
+struct RegionInfo {
+    std::string name;
+    int index = 0;
+    ParticleKind kind = ParticleKind::fluid;
+    std::string material;
+    std::size_t count = 0;
+};
+
+struct GeneratorSettings {
+    int dimension = 2;
+    double spacing = 0;
+    int wallLayers = 0;
+    double supportRadius = 0;
+};
+
+// Reads `dimension` only, so the caller can pick the 2D or 3D generator.
+int readDimension(const Dictionary& dict);
+GeneratorSettings readGeneratorSettings(const Dictionary& dict);
+
+template <int Dim>
+struct GeneratedParticles {
+    ParticleSet<Dim> particles;  // sorted by kind; int field "region", scalar "volume", the regions' fields
+    std::vector<RegionInfo> regions;
+    GeneratorSettings settings;
+};
+
+// Reads the points of a file (x y [z] per point); CSV is built in, other formats (VTK) come from the caller.
+using PointLoader = std::function<std::vector<std::array<double, 3>>(const std::filesystem::path&)>;
+std::vector<std::array<double, 3>> loadCsvPoints(const std::filesystem::path& file);
+
+// caseDir resolves relative file names of imported point sets; vtkLoader reads .vtp/.vtk point sets.
+template <int Dim>
+GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::filesystem::path& caseDir,
+                                          const PointLoader& vtkLoader = {});
+
+// The constant/particles/particleInfo dictionary text: dimension, spacing, and per region its index, kind,
+// material and count. Solvers read it to map regions to materials.
+template <int Dim>
+std::string particleInfoDictionary(const GeneratedParticles<Dim>& g);
+
+}  // namespace op

@@ -1,0 +1,44 @@
+#pragma once
+// Monaghan's M4 cubic B-spline, support 2h. The oldest SPH kernel; kept for comparison with published results
+// (it is prone to pairing instability at large neighbour counts, where Wendland kernels are preferred).
+#include <numbers>
+
+namespace op {
+
+template <int Dim>
+struct CubicSpline {
+    static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
+    static constexpr double supportFactor = 2.0;
+    static constexpr const char* name() { return "cubicSpline"; }
+
+    // Normalisation times h^Dim: 10/(7 pi) in 2D, 1/pi in 3D.
+    static constexpr double sigma = Dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi;
+
+    static double W(double r, double h) {
+        const double q = r / h;
+        const double s = sigma / hPow(h);
+        if (q < 1.0) return s * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        if (q < 2.0) {
+            const double t = 2.0 - q;
+            return s * 0.25 * t * t * t;
+        }
+        return 0.0;
+    }
+
+    // (dW/dr)/r, finite at r = 0 because dW/dq vanishes linearly there.
+    static double gradFactor(double r, double h) {
+        const double q = r / h;
+        const double s = sigma / (hPow(h) * h * h);
+        if (q < 1.0) return s * (-3.0 + 2.25 * q);
+        if (q < 2.0) {
+            const double t = 2.0 - q;
+            return s * (-0.75 * t * t / q);
+        }
+        return 0.0;
+    }
+
+private:
+    static double hPow(double h) { return Dim == 2 ? h * h : h * h * h; }
+};
+
+}  // namespace op

@@ -1,0 +1,201 @@
+#pragma once
+// Cell-linked-list neighbour search for SPH pair loops.
+//
+// sortParticles() bins the particles into cells of size >= the search radius and reorders the whole ParticleSet
+// so that, within each kind range, particles are sorted by cell (x fastest). Then the cells of one (y[,z]) row
+// that are adjacent in x are adjacent in memory, and the neighbours of a particle lie in 3 contiguous index
+// ranges in 2D and 9 in 3D (one more per row where a periodic x axis wraps). Per-kind cell offsets let a loop
+// visit only the neighbours of one kind, e.g. the wall particles near a fluid particle.
+//
+// forEachNeighbour() is gather-style and read-only, so `#pragma omp parallel for` over i is race-free.
+//
+// Particles may move between rebuilds by less than skin/2 each: cells are sized for searchRadius + skin while
+// the distance test uses the current positions and searchRadius. Periodic positions are wrapped into [lo, hi)
+// only when sorting; between rebuilds they may stray outside, the per-range image shift stays right.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/Vector.hpp"
+#include "particles/ParticleSet.hpp"
+#include "particles/neighbours/PeriodicBox.hpp"
+
+namespace op {
+
+template <int Dim>
+class CellList {
+public:
+    // searchRadius: the kernel support radius. Throws InputError if a periodic axis is shorter than three cells.
+    explicit CellList(double searchRadius, const PeriodicBox<Dim>& box = {}, double skin = 0.0);
+
+    // Wraps periodic positions, bins, and reorders every field of `set` (stable within kind and cell; kinds end
+    // up contiguous even if they were not). The list then refers to `set`, which must outlive its use here.
+    // Throws FatalError for a non-finite position.
+    void sortParticles(ParticleSet<Dim>& set);
+
+    // Calls f(j, rij, r2) for every j != i with r2 = |rij|^2 < searchRadius^2, rij = x_i - x_j (minimum image),
+    // once each; only particles of kind `kind`, or of every kind.
+    template <class F>
+    void forEachNeighbour(std::size_t i, ParticleKind kind, F&& f) const;
+    template <class F>
+    void forEachNeighbour(std::size_t i, F&& f) const;
+
+    double searchRadius() const { return rc_; }
+    double skin() const { return skin_; }
+    const PeriodicBox<Dim>& box() const { return box_; }
+    int cellCount(int d) const { return n_[d]; }
+    double cellSize(int d) const { return size_[d]; }
+    double cellOrigin(int d) const { return lo_[d]; }
+    std::size_t nCells() const { return nCells_; }
+    // Cell of particle i as binned at the last sort (x fastest).
+    std::size_t cellOf(std::size_t i) const { return cellOf_[i]; }
+    // Particles of `kind` in `cell`: the index range [cellBegin, cellEnd).
+    std::size_t cellBegin(ParticleKind kind, std::size_t cell) const { return start_[key(kind, cell)]; }
+    std::size_t cellEnd(ParticleKind kind, std::size_t cell) const { return start_[key(kind, cell) + 1]; }
+
+private:
+    std::size_t key(ParticleKind kind, std::size_t cell) const {
+        return static_cast<std::size_t>(kind) * nCells_ + cell;
+    }
+    void setUpGrid(const ParticleSet<Dim>& set);
+
+    template <class F>
+    void visitKind(std::size_t i, int kind, F& f) const;
+    template <class F>
+    static void visitRange(std::size_t i, std::size_t b, std::size_t e, const std::array<const double*, Dim>& x,
+                           const std::array<double, Dim>& xi, const std::array<double, Dim>& shift, double rc2, F& f);
+
+    double rc_;
+    double rc2_;
+    double skin_;
+    PeriodicBox<Dim> box_;
+    std::array<int, Dim> n_{};
+    std::array<double, Dim> lo_{};
+    std::array<double, Dim> size_{};
+    std::array<double, Dim> inv_{};
+    std::array<double, Dim> period_{};  // box length on periodic axes, 0 elsewhere
+    std::size_t nCells_ = 0;
+    const ParticleSet<Dim>* set_ = nullptr;
+    std::vector<std::size_t> cellOf_;
+    std::vector<std::size_t> start_;  // nParticleKinds * nCells_ + 1 offsets, key = kind * nCells_ + cell
+    // Scratch kept between rebuilds to avoid reallocation.
+    std::vector<std::size_t> keys_;
+    std::vector<std::size_t> order_;
+    std::vector<std::size_t> next_;
+};
+
+template <int Dim>
+template <class F>
+void CellList<Dim>::forEachNeighbour(std::size_t i, ParticleKind kind, F&& f) const {
+    visitKind(i, static_cast<int>(kind), f);
+}
+
+template <int Dim>
+template <class F>
+void CellList<Dim>::forEachNeighbour(std::size_t i, F&& f) const {
+    for (int k = 0; k < nParticleKinds; ++k)
+        if (set_->count(static_cast<ParticleKind>(k)) > 0) visitKind(i, k, f);
+}
+
+template <int Dim>
+template <class F>
+void CellList<Dim>::visitRange(std::size_t i, std::size_t b, std::size_t e, const std::array<const double*, Dim>& x,
+                               const std::array<double, Dim>& xi, const std::array<double, Dim>& shift, double rc2,
+                               F& f) {
+    // Split around i instead of testing j != i in the loop.
+    const std::size_t mid = (i >= b && i < e) ? i : e;
+    auto loop = [&](std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j) {
+            Vec<Dim> rij;
+            for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
+            const double r2 = rij.squaredNorm();
+            if (r2 < rc2) f(j, static_cast<const Vec<Dim>&>(rij), r2);
+        }
+    };
+    loop(b, mid);
+    if (mid != e) loop(mid + 1, e);
+}
+
+template <int Dim>
+template <class F>
+void CellList<Dim>::visitKind(std::size_t i, int kind, F& f) const {
+    std::array<const double*, Dim> x;
+    std::array<double, Dim> xi;
+    for (int d = 0; d < Dim; ++d) {
+        x[d] = set_->x(d);
+        xi[d] = x[d][i];
+    }
+    // Cell coordinates of i.
+    std::array<int, Dim> c;
+    {
+        std::size_t rest = cellOf_[i];
+        for (int d = 0; d < Dim; ++d) {
+            c[d] = static_cast<int>(rest % static_cast<std::size_t>(n_[d]));
+            rest /= static_cast<std::size_t>(n_[d]);
+        }
+    }
+    const std::size_t* S = start_.data() + static_cast<std::size_t>(kind) * nCells_;
+    const int nx = n_[0];
+    const bool periodicX = period_[0] > 0.0;
+
+    // One row of cells at (y[, z]) = row, with the image shift of that row.
+    auto visitRow = [&](std::size_t rowBase, std::array<double, Dim> shift) {
+        const int cx = c[0];
+        if (!periodicX || (cx > 0 && cx < nx - 1)) {
+            const int x0 = cx > 0 ? cx - 1 : 0;
+            const int x1 = cx < nx - 1 ? cx : nx - 1;
+            visitRange(i, S[rowBase + x0], S[rowBase + x1 + 1], x, xi, shift, rc2_, f);
+            return;
+        }
+        // Periodic x at the first or last cell (nx >= 3): the near part, then the wrapped cell.
+        if (cx == 0) {
+            visitRange(i, S[rowBase], S[rowBase + 2], x, xi, shift, rc2_, f);
+            shift[0] = -period_[0];
+            visitRange(i, S[rowBase + nx - 1], S[rowBase + nx], x, xi, shift, rc2_, f);
+        } else {
+            visitRange(i, S[rowBase + nx - 2], S[rowBase + nx], x, xi, shift, rc2_, f);
+            shift[0] = period_[0];
+            visitRange(i, S[rowBase], S[rowBase + 1], x, xi, shift, rc2_, f);
+        }
+    };
+    // Neighbour cell coordinate along axis d at offset o; false if it falls outside a non-periodic grid.
+    auto neighbourCoord = [&](int d, int o, int& cell, double& shift) {
+        cell = c[d] + o;
+        shift = 0.0;
+        if (cell < 0) {
+            if (period_[d] == 0.0) return false;
+            cell += n_[d];
+            shift = -period_[d];
+        } else if (cell >= n_[d]) {
+            if (period_[d] == 0.0) return false;
+            cell -= n_[d];
+            shift = period_[d];
+        }
+        return true;
+    };
+
+    if constexpr (Dim == 2) {
+        for (int oy = -1; oy <= 1; ++oy) {
+            int cy;
+            std::array<double, 2> shift{0.0, 0.0};
+            if (!neighbourCoord(1, oy, cy, shift[1])) continue;
+            visitRow(static_cast<std::size_t>(cy) * nx, shift);
+        }
+    } else {
+        for (int oz = -1; oz <= 1; ++oz) {
+            int cz;
+            std::array<double, 3> shift{0.0, 0.0, 0.0};
+            if (!neighbourCoord(2, oz, cz, shift[2])) continue;
+            for (int oy = -1; oy <= 1; ++oy) {
+                int cy;
+                if (!neighbourCoord(1, oy, cy, shift[1])) continue;
+                visitRow((static_cast<std::size_t>(cz) * n_[1] + cy) * nx, shift);
+            }
+        }
+    }
+}
+
+extern template class CellList<2>;
+extern template class CellList<3>;
+
+}  // namespace op

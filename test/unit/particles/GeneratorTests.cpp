@@ -1,0 +1,113 @@
+// Particle generation: exact lattice counts (including the seed's push-jig counts), shapes, subtraction, fields, errors.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+#include "particles/generation/ParticleGenerator.hpp"
+
+using op::Dictionary;
+using op::ParticleKind;
+
+namespace {
+
+template <int Dim>
+op::GeneratedParticles<Dim> generate(const std::string& text) {
+    const Dictionary d = Dictionary::fromString(text, "system/genParticlesDict");
+    return op::generateParticles<Dim>(d, ".");
+}
+
+}  // namespace
+
+TEST_CASE("a dam-break column in a tank: exact counts, wall layers cover the kernel support", "[generator]") {
+    const auto g = generate<2>(R"(
+        dimension 2; spacing 0.05; wallLayers auto; kernel { type wendlandC2; hdx 1.41; }
+        regions {
+            walls { type tank; kind wall; min (0 0); max (4 3); }
+            water { type box; kind fluid; material water; min (0 0); max (1 2); fields { velocity (1 0); pressure 5; } }
+        })");
+    // Support 2 h = 2.82 dx needs 3 layers; the tank is open at the top.
+    CHECK(g.settings.wallLayers == 3);
+    CHECK(g.particles.count(ParticleKind::fluid) == 20 * 40);
+    CHECK(g.particles.count(ParticleKind::wall) == (80 + 6) * (60 + 3) - 80 * 60);
+    REQUIRE(g.regions.size() == 2);
+    CHECK(g.regions[1].material == "water");
+    const auto& ps = g.particles;
+    // Fluid first, then walls; ids are a permutation of 0..N-1.
+    CHECK(ps.kindBegin(ParticleKind::fluid) == 0);
+    std::set<std::int64_t> ids(ps.ids().begin(), ps.ids().end());
+    CHECK(ids.size() == ps.size());
+    CHECK(*ids.rbegin() == static_cast<std::int64_t>(ps.size()) - 1);
+    // Fields: set in the fluid, zero in the walls.
+    const auto& u = ps.field("velocity");
+    const auto& p = ps.field("pressure");
+    CHECK(u(0, 0) == 1.0);
+    CHECK(p(0) == 5.0);
+    CHECK(u(ps.kindBegin(ParticleKind::wall), 0) == 0.0);
+    CHECK(ps.field("volume")(0) == Approx(0.0025));
+    // No particle overlaps another: the lattice keeps them dx apart.
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double x = ps.x(0)[i], y = ps.x(1)[i];
+        CHECK(std::abs(std::fmod(x / 0.05 + 1000.0, 1.0) - 0.5) < 1e-9);
+        CHECK(std::abs(std::fmod(y / 0.05 + 1000.0, 1.0) - 0.5) < 1e-9);
+    }
+}
+
+TEST_CASE("the seed's push-jig plate and jig at 5 mm give 9251 and 275 particles", "[generator]") {
+    const auto g = generate<3>(R"(
+        dimension 3; spacing 0.005; wallLayers 1;
+        regions {
+            plate { type box; kind solid; material aluminium; min (0 0 0); max (0.145 0.145 0.055); }
+            jig { type box; kind solid; material steel; min (0.045 0.06 0.055); max (0.1 0.085 0.08); }
+        })");
+    CHECK(g.regions[0].count == 9251);
+    CHECK(g.regions[1].count == 275);
+    CHECK(g.particles.count(ParticleKind::solid) == 9526);
+}
+
+TEST_CASE("curved shapes and subtraction fill the right area", "[generator]") {
+    const double dx = 0.01, r = 0.3;
+    const auto circle = generate<2>("dimension 2; spacing 0.01; regions { c { type circle; kind fluid; centre (0 0); radius 0.3; } }");
+    CHECK(circle.particles.size() == Approx(M_PI * r * r / (dx * dx)).epsilon(0.01));
+    const auto holed = generate<2>(R"(dimension 2; spacing 0.01; regions { b { type box; kind solid; min (-0.5 -0.5); max (0.5 0.5);
+        subtract { hole { type circle; centre (0 0); radius 0.3; } } } })");
+    CHECK(holed.particles.size() == 100 * 100 - circle.particles.size());
+    const auto triangle = generate<2>("dimension 2; spacing 0.01; regions { t { type polygon; kind fluid; points ((0 0) (1 0) (0 1)); } }");
+    CHECK(triangle.particles.size() == Approx(0.5 / (dx * dx)).epsilon(0.015));
+    const auto sphere = generate<3>("dimension 3; spacing 0.02; regions { s { type sphere; kind rigid; centre (0 0 0); radius 0.2; } }");
+    CHECK(sphere.particles.size() == Approx(4.0 / 3.0 * M_PI * 0.008 / 8e-6).epsilon(0.02));
+    const auto cyl = generate<3>("dimension 3; spacing 0.02; regions { c { type cylinder; kind solid; point1 (0 0 0); point2 (0 0 0.4); radius 0.2; } }");
+    CHECK(cyl.particles.size() == Approx(M_PI * 0.04 * 0.4 / 8e-6).epsilon(0.02));
+    const auto prism = generate<3>("dimension 3; spacing 0.02; regions { p { type extrudedPolygon; kind solid; points ((0 0) (0.4 0) (0.4 0.4) (0 0.4)); zMin 0; zMax 0.2; } }");
+    CHECK(prism.particles.size() == 20 * 20 * 10);
+}
+
+TEST_CASE("a lattice point belongs to the first region that holds it", "[generator]") {
+    const auto g = generate<2>(R"(dimension 2; spacing 0.1;
+        regions { a { type box; kind wall; min (0 0); max (1 1); } b { type box; kind fluid; min (0.5 0); max (1.5 1); } })");
+    CHECK(g.regions[0].count == 100);
+    CHECK(g.regions[1].count == 50);
+}
+
+TEST_CASE("generation errors name the file, the line and the key", "[generator]") {
+    auto message = [](const std::string& text) {
+        try {
+            generate<2>(text);
+        } catch (const op::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string unknownShape = message("dimension 2;\nspacing 0.1;\nregions\n{\n  a { type cube; kind fluid; }\n}\n");
+    CHECK_THAT(unknownShape, Catch::Contains("genParticlesDict") && Catch::Contains("line 5") && Catch::Contains("type") &&
+                                 Catch::Contains("box") && Catch::Contains("polygon"));
+    const std::string badKind = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind liquid; min (0 0); max (1 1); } }\n");
+    CHECK_THAT(badKind, Catch::Contains("kind") && Catch::Contains("fluid") && Catch::Contains("line 3"));
+    const std::string empty = message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
+    CHECK_THAT(empty, Catch::Contains("holds no particle"));
+    const std::string badField = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 5); } } }\n");
+    CHECK_THAT(badField, Catch::Contains("line 4") && Catch::Contains("'") );
+    const std::string misspelt = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
+    CHECK_THAT(misspelt, Catch::Contains("materal") && Catch::Contains("material"));
+    const std::string badDim = message("dimension 4;\nspacing 0.1;\nregions {}\n");
+    CHECK_THAT(badDim, Catch::Contains("dimension") && Catch::Contains("line 1"));
+}
