@@ -206,7 +206,7 @@ public:
         reorder(order);
     }
 
-    // Recomputes the kind ranges; throws if the kinds are not in non-decreasing order.
+    // Recomputes the kind ranges and notes whether the kinds are in non-decreasing order.
     void updateKindOffsets() {
         kindOffsets_.fill(0);
         std::array<std::size_t, nParticleKinds> counts{};
@@ -223,7 +223,9 @@ public:
 private:
     template <class T>
     static void permute(std::vector<T>& v, const std::vector<std::size_t>& order, std::vector<T>& tmp) {
-        for (std::size_t i = 0; i < order.size(); ++i) tmp[i] = v[order[i]];
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for schedule(static) if (n > 20000)
+        for (std::ptrdiff_t i = 0; i < n; ++i) tmp[i] = v[order[i]];
         v.swap(tmp);
     }
 

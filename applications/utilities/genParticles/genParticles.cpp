@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
     op::printBanner(std::cout, cmd);
 
     std::filesystem::path dictPath = cmd.caseDir() / "system" / "genParticlesDict";
-    if (auto d = cmd.option("dict")) dictPath = std::filesystem::path(*d).is_absolute() ? *d : cmd.caseDir() / *d;
+    if (auto d = cmd.option("dict")) dictPath = cmd.caseDir() / *d;  // an absolute *d replaces the case folder
     if (!std::filesystem::is_regular_file(dictPath)) throw op::InputError("cannot find " + dictPath.string());
     const op::Dictionary dict = op::Dictionary::fromFile(dictPath);
 

@@ -145,7 +145,7 @@ int run(const Options& o) {
         std::string text = readText(o.file);
         std::string edited = o.set ? op::setEntryInText(text, *o.entry, *o.set, o.file)
                                    : op::removeEntryFromText(text, *o.entry, o.file);
-        op::Dictionary::fromString(edited, o.file);  // never write a file that no longer parses
+        op::checkTextSyntax(edited, o.file);  // never write a file that no longer parses
         writeAtomically(o.file, edited);
         return 0;
     }

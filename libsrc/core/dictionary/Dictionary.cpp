@@ -59,16 +59,26 @@ std::string Range::describe() const {
     return "any value";
 }
 
-Range atLeast(double v) { return Range{v, std::nullopt, true, true}; }
-Range greaterThan(double v) { return Range{v, std::nullopt, false, true}; }
-Range between(double lo, double hi) { return Range{lo, hi, true, true}; }
+Range atLeast(double v) {
+    return Range{v, std::nullopt, true, true};
+}
+Range greaterThan(double v) {
+    return Range{v, std::nullopt, false, true};
+}
+Range between(double lo, double hi) {
+    return Range{lo, hi, true, true};
+}
 
 // --- construction ---------------------------------------------------------------------------------
 
-Dictionary::Dictionary() : impl_(std::make_unique<Impl>()) { impl_->self = this; }
+Dictionary::Dictionary() : impl_(std::make_unique<Impl>()) {
+    impl_->self = this;
+}
 Dictionary::~Dictionary() = default;
 
-Dictionary::Dictionary(const Dictionary& o) : impl_(std::make_unique<Impl>()) { *this = o; }
+Dictionary::Dictionary(const Dictionary& o) : impl_(std::make_unique<Impl>()) {
+    *this = o;
+}
 
 Dictionary& Dictionary::operator=(const Dictionary& o) {
     if (this == &o) return *this;
@@ -111,11 +121,12 @@ Dictionary Dictionary::fromFile(const fs::path& file) {
     if (!in || fs::is_directory(file, ec)) throw InputError(file.string() + ": cannot open the dictionary file");
     std::ostringstream os;
     os << in.rdbuf();
+    const std::string text = os.str();
     Dictionary d;
     d.impl_->file = std::make_shared<const std::string>(file.string());
     std::vector<std::string> stack{fs::weakly_canonical(file, ec).string()};
-    P::parseText(d, os.str(), d.impl_->file, file.parent_path(), stack, true);
-    d.impl_->endLine = std::max(1, static_cast<int>(std::count(os.str().begin(), os.str().end(), '\n')));
+    P::parseText(d, text, d.impl_->file, file.parent_path(), stack, true);
+    d.impl_->endLine = std::max(1, static_cast<int>(std::count(text.begin(), text.end(), '\n')));
     return d;
 }
 
@@ -142,15 +153,21 @@ std::vector<fs::path> Dictionary::etcDirs() {
 
 // --- names ----------------------------------------------------------------------------------------
 
-const std::string& Dictionary::fileName() const { return *impl_->file; }
+const std::string& Dictionary::fileName() const {
+    return *impl_->file;
+}
 
 std::string Dictionary::keyPath() const {
     if (!impl_->parent) return impl_->detachedPath;
     return joinKeyPath(impl_->parent->self->keyPath(), impl_->keyword);
 }
 
-int Dictionary::startLine() const { return impl_->startLine; }
-int Dictionary::endLine() const { return impl_->endLine; }
+int Dictionary::startLine() const {
+    return impl_->startLine;
+}
+int Dictionary::endLine() const {
+    return impl_->endLine;
+}
 
 // --- queries --------------------------------------------------------------------------------------
 
@@ -165,7 +182,9 @@ const Entry* Dictionary::findEntry(const std::string& key) const {
     return nullptr;
 }
 
-bool Dictionary::found(const std::string& key) const { return findEntry(key) != nullptr; }
+bool Dictionary::found(const std::string& key) const {
+    return findEntry(key) != nullptr;
+}
 
 bool Dictionary::isDict(const std::string& key) const {
     const Entry* e = findEntry(key);
@@ -178,9 +197,15 @@ std::vector<std::string> Dictionary::keys() const {
     return k;
 }
 
-const std::vector<Entry>& Dictionary::entries() const { return impl_->entries; }
-const Dictionary* Dictionary::parent() const { return impl_->parent ? impl_->parent->self : nullptr; }
-const Dictionary* Dictionary::header() const { return impl_->header.get(); }
+const std::vector<Entry>& Dictionary::entries() const {
+    return impl_->entries;
+}
+const Dictionary* Dictionary::parent() const {
+    return impl_->parent ? impl_->parent->self : nullptr;
+}
+const Dictionary* Dictionary::header() const {
+    return impl_->header.get();
+}
 
 const Entry* Dictionary::lookupIfPresent(const std::string& key) const {
     impl_->requested.insert(key);
@@ -201,7 +226,9 @@ const Entry& Dictionary::lookup(const std::string& key) const {
                 (present.empty() ? "; the dictionary is empty" : "; keys present: " + listForMessage(present, false)));
 }
 
-void Dictionary::markUsed(const std::string& key) const { (void)lookupIfPresent(key); }
+void Dictionary::markUsed(const std::string& key) const {
+    (void)lookupIfPresent(key);
+}
 
 void Dictionary::checkUnused(const std::vector<std::string>& ignore) const {
     for (const Entry& e : impl_->entries) {
@@ -212,9 +239,12 @@ void Dictionary::checkUnused(const std::vector<std::string>& ignore) const {
                 if (r != e.keyword()) candidates.push_back(r);
             std::string near = nearestMatch(e.keyword(), candidates);
             std::string msg = "unknown key";
-            if (!near.empty()) msg += "; did you mean '" + near + "'?";
-            else if (!candidates.empty()) msg += "; the keys read here are " + listForMessage(candidates, true);
-            else msg += " (nothing is read from this dictionary)";
+            if (!near.empty())
+                msg += "; did you mean '" + near + "'?";
+            else if (!candidates.empty())
+                msg += "; the keys read here are " + listForMessage(candidates, true);
+            else
+                msg += " (nothing is read from this dictionary)";
             throwAt(e.pos(), joinKeyPath(keyPath(), e.keyword()), msg);
         }
         if (e.isDict()) e.dict().checkUnused();

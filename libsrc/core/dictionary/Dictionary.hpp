@@ -10,7 +10,9 @@
 //   int n = dict.getOrDefault<int>("purgeWrite", 0, op::atLeast(0));
 //   std::string start = dict.getChoice("startFrom", {"firstTime", "startTime", "latestTime"}, "latestTime");
 //   const op::Dictionary& probes = dict.subDict("functions").subDict("probes");
-//   dict.checkUnused();   // "unknown key 'endTme' ... did you mean 'endTime'?"
+//   dict.checkUnused();   // "system/controlDict:12: key 'endTme': unknown key; did you mean 'endTime'?"
+//
+// Every InputError message starts "file:line: key 'a/b': " (the key path from the top of the file).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -44,9 +46,9 @@ class Dictionary;
 class Entry {
 public:
     const std::string& keyword() const { return keyword_; }
-    bool isPattern() const { return pattern_; }  // a quoted keyword, matched as a regular expression
+    bool isPattern() const { return pattern_; }    // a quoted keyword, matched as a regular expression
     const SourcePos& pos() const { return pos_; }  // where the keyword was written
-    int lastLine() const { return lastLine_; }      // line of the closing ';' or '}'
+    int lastLine() const { return lastLine_; }     // line of the closing ';' or '}'
     bool isDict() const { return dict_ != nullptr; }
     const std::vector<Token>& tokens() const { return tokens_; }
     const Dictionary& dict() const { return *dict_; }
@@ -125,7 +127,7 @@ public:
     // Marks a key used without reading it (e.g. informational keys such as `application`).
     void markUsed(const std::string& key) const;
     // Throws InputError for the first key never looked up, here and in sub-dictionaries that were
-    // looked up: "unknown key 'endTme' in system/controlDict line 12; did you mean 'endTime'?"
+    // looked up: "system/controlDict:12: key 'endTme': unknown key; did you mean 'endTime'?"
     // `ignore` lists keys that are allowed to stay unread.
     void checkUnused(const std::vector<std::string>& ignore = {}) const;
 

@@ -125,7 +125,7 @@ std::vector<std::string> splitPath(const std::string& keyPath) {
         }
     }
     if (!cur.empty()) parts.push_back(cur);
-    if (parts.empty()) throw InputError("empty key path '" + keyPath + "'");
+    if (parts.empty()) throw InputError("the key path '" + keyPath + "' names no key");
     return parts;
 }
 
@@ -171,7 +171,7 @@ std::string generate(const std::vector<std::string>& parts, std::size_t k, const
            "}\n";
 }
 
-std::string checkedValue(const std::string& value, const std::string& keyPath) {
+std::string checkedValue(const std::string& value, const std::string& keyPath, const std::string& where) {
     std::vector<Token> tokens = tokenize(value, std::make_shared<const std::string>("<value of " + keyPath + ">"));
     while (!tokens.empty() && tokens.back().isPunct(';')) tokens.pop_back();
     std::vector<char> open;
@@ -180,13 +180,15 @@ std::string checkedValue(const std::string& value, const std::string& keyPath) {
         if (t.isPunct(')') || t.isPunct(']') || t.isPunct('}')) {
             char want = t.text[0] == ')' ? '(' : t.text[0] == ']' ? '[' : '{';
             if (open.empty() || open.back() != want)
-                throw InputError("key '" + keyPath + "': the new value '" + value + "' has unbalanced brackets");
+                throw InputError(where + ": key '" + keyPath + "': the new value '" + value +
+                                 "' has unbalanced brackets");
             open.pop_back();
         }
         if (t.isPunct(';') && open.empty())
-            throw InputError("key '" + keyPath + "': the new value '" + value + "' must not contain ';'");
+            throw InputError(where + ": key '" + keyPath + "': the new value '" + value + "' must not contain ';'");
     }
-    if (!open.empty()) throw InputError("key '" + keyPath + "': the new value '" + value + "' has unbalanced brackets");
+    if (!open.empty())
+        throw InputError(where + ": key '" + keyPath + "': the new value '" + value + "' has unbalanced brackets");
     if (tokens.empty()) return "";
     return value.substr(tokens.front().offset, tokens.back().endOffset() - tokens.front().offset);
 }
@@ -196,10 +198,11 @@ std::string checkedValue(const std::string& value, const std::string& keyPath) {
 std::string setEntryInText(const std::string& text, const std::string& keyPath, const std::string& value,
                            const std::string& fileName) {
     const std::vector<std::string> parts = splitPath(keyPath);
-    const std::string v = checkedValue(value, keyPath);
     const std::vector<TextEntry> top = Scanner(text, fileName).scanAll();
+    const TextEntry* e = find(top, parts, 0);
+    const std::string v = checkedValue(value, keyPath, fileName + ":" + std::to_string(e ? e->line : 1));
 
-    if (const TextEntry* e = find(top, parts, 0)) {
+    if (e) {
         if (e->isDict)  // a sub-dictionary becomes a plain value
             return text.substr(0, e->keywordEnd) + " " + v + ";" + text.substr(e->end);
         if (e->valueBegin >= e->semicolon)  // "key;" had no value
@@ -231,8 +234,8 @@ std::string setEntryInText(const std::string& text, const std::string& keyPath, 
     std::size_t close = parent->close;
     if (onlySpaceBefore(text, close)) {
         std::string parentIndent = indentOfLine(text, parent->begin);
-        std::string indent = parent->children.empty() ? parentIndent + "    "
-                                                      : indentOfLine(text, parent->children.back().begin);
+        std::string indent =
+            parent->children.empty() ? parentIndent + "    " : indentOfLine(text, parent->children.back().begin);
         if (!parent->children.empty() && !onlySpaceBefore(text, parent->children.back().begin))
             indent = parentIndent + "    ";
         std::size_t lineStart = close;
@@ -242,6 +245,10 @@ std::string setEntryInText(const std::string& text, const std::string& keyPath, 
     std::string add = generate(parts, k, v, "", true);
     bool spaceBefore = close > 0 && (text[close - 1] == ' ' || text[close - 1] == '\t');
     return text.substr(0, close) + (spaceBefore ? "" : " ") + add + " " + text.substr(close);
+}
+
+void checkTextSyntax(const std::string& text, const std::string& fileName) {
+    Scanner(text, fileName).scanAll();
 }
 
 std::string removeEntryFromText(const std::string& text, const std::string& keyPath, const std::string& fileName) {
@@ -254,8 +261,19 @@ std::string removeEntryFromText(const std::string& text, const std::string& keyP
         if (!e) break;
         removed = true;
         std::size_t begin = e->begin, end = e->end;
-        std::size_t after = end;
-        while (after < out.size() && (out[after] == ' ' || out[after] == '\t' || out[after] == '\r')) ++after;
+        auto skipBlanks = [&](std::size_t k) {
+            while (k < out.size() && (out[k] == ' ' || out[k] == '\t' || out[k] == '\r')) ++k;
+            return k;
+        };
+        std::size_t after = skipBlanks(end);
+        // A comment after the entry on its own line goes with it.
+        std::size_t eol = std::min(out.find('\n', after), out.size());
+        if (out.compare(after, 2, "//") == 0) {
+            after = eol;
+        } else if (out.compare(after, 2, "/*") == 0) {
+            std::size_t close = out.find("*/", after + 2);
+            if (close != std::string::npos && close < eol) after = skipBlanks(close + 2);
+        }
         if (onlySpaceBefore(out, begin) && (after == out.size() || out[after] == '\n')) {
             while (begin > 0 && out[begin - 1] != '\n') --begin;  // the whole line goes
             end = after < out.size() ? after + 1 : after;

@@ -17,4 +17,7 @@ std::string setEntryInText(const std::string& text, const std::string& keyPath, 
 std::string removeEntryFromText(const std::string& text, const std::string& keyPath,
                                 const std::string& fileName = "<string>");
 
+// Throws InputError when the text is not well-formed dictionary syntax (without expanding it).
+void checkTextSyntax(const std::string& text, const std::string& fileName = "<string>");
+
 }  // namespace op

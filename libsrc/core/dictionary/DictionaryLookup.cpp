@@ -325,10 +325,10 @@ const Dictionary* Dictionary::subDictPtr(const std::string& key) const {
     return &e->dict();
 }
 
-#define OP_DICTIONARY_INSTANTIATE(T)                                                                \
-    template T Dictionary::get<T>(const std::string&) const;                                        \
-    template T Dictionary::get<T>(const std::string&, const Range&) const;                          \
-    template T Dictionary::getOrDefault<T>(const std::string&, const T&) const;                     \
+#define OP_DICTIONARY_INSTANTIATE(T)                                            \
+    template T Dictionary::get<T>(const std::string&) const;                    \
+    template T Dictionary::get<T>(const std::string&, const Range&) const;      \
+    template T Dictionary::getOrDefault<T>(const std::string&, const T&) const; \
     template T Dictionary::getOrDefault<T>(const std::string&, const T&, const Range&) const;
 
 OP_DICTIONARY_INSTANTIATE(double)

@@ -180,6 +180,11 @@ void DictionaryParser::failHere(const Dictionary& d, const Token& at, const std:
     throw InputError(at.pos.where() + ": " + contextOf(d, lastKey_) + message);
 }
 
+void DictionaryParser::failDirective(const Dictionary& d, const Token& directiveTok, const Token& at,
+                                     const std::string& message) const {
+    throwAt(at.pos, joinKeyPath(d.keyPath(), "#" + directiveTok.text), message);
+}
+
 void DictionaryParser::parseText(Dictionary& dict, const std::string& text,
                                  const std::shared_ptr<const std::string>& name, const fs::path& dir,
                                  std::vector<std::string>& includeStack, bool keepHeader) {
@@ -209,8 +214,7 @@ void DictionaryParser::parseHeader(Dictionary& d, bool keep) {
             throwAt(e->pos(), joinKeyPath("FoamFile", key), "expected a single word or number in the FoamFile header");
     }
     if (const Entry* f = findExact(*header, "format"); f && f->tokens()[0].text != "ascii")
-        throwAt(f->pos(), "FoamFile/format",
-                "only 'ascii' files can be read, found " + f->tokens()[0].describe());
+        throwAt(f->pos(), "FoamFile/format", "only 'ascii' files can be read, found " + f->tokens()[0].describe());
     if (keep && !d.impl_->header) d.impl_->header = std::move(header);
     lastKey_ = "FoamFile";
 }
@@ -249,8 +253,10 @@ void DictionaryParser::parseEntries(Dictionary& d, bool inBlock, int depth) {
             const Token keyTok = *t;
             ++i_;
             const Token* next = peek();
-            if (next && next->isPunct('{')) parseDictEntry(d, keyTok, keyTok.text, keyTok.isString(), depth);
-            else parsePrimitive(d, keyTok, keyTok.text, keyTok.isString());
+            if (next && next->isPunct('{'))
+                parseDictEntry(d, keyTok, keyTok.text, keyTok.isString(), depth);
+            else
+                parsePrimitive(d, keyTok, keyTok.text, keyTok.isString());
             continue;
         }
         failHere(d, *t, "expected a keyword, found " + t->describe());
@@ -358,8 +364,10 @@ void DictionaryParser::parseVariableKeyword(Dictionary& d, int depth) {
         const Dictionary* src = r.dict ? r.dict : (r.entry && r.entry->isDict() ? &r.entry->dict() : nullptr);
         if (!src) {
             if (r.entry)
-                failHere(d, var, "'$" + var.text + ";' copies a sub-dictionary, but '" + var.text + "' is a value");
-            failHere(d, var, "unknown sub-dictionary '$" + var.text + "' (" + r.why + ")");
+                throwAt(var.pos, joinKeyPath(d.keyPath(), "$" + var.text),
+                        "'$" + var.text + ";' copies a sub-dictionary, but '" + var.text + "' is a value");
+            throwAt(var.pos, joinKeyPath(d.keyPath(), "$" + var.text),
+                    "unknown sub-dictionary '$" + var.text + "' (" + r.why + ")");
         }
         Dictionary copy(*src);
         for (Entry& e : copy.impl_->entries) addEntry(d, std::move(e));
@@ -368,12 +376,14 @@ void DictionaryParser::parseVariableKeyword(Dictionary& d, int depth) {
     if (next && next->isPunct('{')) {  // $name { ... }  takes its keyword from a variable
         if (!r.entry || r.entry->isDict() || r.entry->tokens().size() != 1 ||
             !(r.entry->tokens()[0].isWord() || r.entry->tokens()[0].isString()))
-            failHere(d, var, "'$" + var.text + "' used as a keyword must name an entry holding one word");
+            throwAt(var.pos, joinKeyPath(d.keyPath(), "$" + var.text),
+                    "'$" + var.text + "' used as a keyword must name an entry holding one word");
         const Token& word = r.entry->tokens()[0];
         parseDictEntry(d, var, word.text, word.isString(), depth);
         return;
     }
-    failHere(d, var, "a variable used as a keyword must be followed by ';' ($sub; copies sub-dictionary sub) or '{'");
+    throwAt(var.pos, joinKeyPath(d.keyPath(), "$" + var.text),
+            "a variable used as a keyword must be followed by ';' ($sub; copies sub-dictionary sub) or '{'");
 }
 
 void DictionaryParser::directive(Dictionary& d) {
@@ -384,26 +394,28 @@ void DictionaryParser::directive(Dictionary& d) {
     if (name == "inputMode") {  // duplicates always merge; the mode word is accepted and ignored
         i_ += 1;
         const Token* mode = peek();
-        if (!mode || !mode->isWord()) failHere(d, dirTok, "#inputMode must be followed by a word such as merge");
+        if (!mode || !mode->isWord())
+            failDirective(d, dirTok, dirTok, "#inputMode must be followed by a word such as merge");
         ++i_;
         return;
     }
-    if (name == "calc") failHere(d, dirTok, "#calc gives a value and must follow a keyword: key #calc \"1 + 2\";");
+    if (name == "calc")
+        failDirective(d, dirTok, dirTok, "#calc gives a value and must follow a keyword: key #calc \"1 + 2\";");
     std::vector<std::string> known = {"include", "includeIfPresent", "includeEtc", "remove", "inputMode", "calc"};
     std::string near = nearestMatch(name, known);
-    failHere(d, dirTok,
-             "unknown directive '#" + name + "'" + (near.empty() ? "" : "; did you mean '#" + near + "'?") +
-                 " (supported: " + listForMessage(known, true) + ")");
+    failDirective(d, dirTok, dirTok,
+                  "unknown directive '#" + name + "'" + (near.empty() ? "" : "; did you mean '#" + near + "'?") +
+                      " (supported: " + listForMessage(known, true) + ")");
 }
 
 void DictionaryParser::include(Dictionary& d, const Token& dirTok) {
     ++i_;
     const Token* arg = peek();
     if (!arg || !(arg->isString() || arg->isWord()))
-        failHere(d, dirTok, "#" + dirTok.text + " must be followed by a file name in quotes");
+        failDirective(d, dirTok, dirTok, "#" + dirTok.text + " must be followed by a file name in quotes");
     const Token argTok = *arg;
     ++i_;
-    std::string path = expandString(d, argTok.text, argTok, joinKeyPath(d.keyPath(), lastKey_));
+    std::string path = expandString(d, argTok.text, argTok, joinKeyPath(d.keyPath(), "#" + dirTok.text));
     if (path.size() >= 2 && path[0] == '~' && path[1] == '/') {
         const char* home = std::getenv("HOME");
         path = std::string(home ? home : "") + path.substr(1);
@@ -418,14 +430,15 @@ void DictionaryParser::include(Dictionary& d, const Token& dirTok) {
             if (found.empty() && fs::exists(etc / file, ec)) found = etc / file;
         }
         if (found.empty())
-            failHere(d, argTok, "#includeEtc \"" + path + "\": not found in the etc folders (" + searched + ")");
+            failDirective(d, dirTok, argTok,
+                          "#includeEtc \"" + path + "\": not found in the etc folders (" + searched + ")");
         file = found;
     } else if (file.is_relative()) {
         file = dir_ / file;
     }
     if (!fs::exists(file, ec)) {
         if (dirTok.text == "includeIfPresent") return;
-        failHere(d, argTok, "cannot find the included file '" + file.string() + "'");
+        failDirective(d, dirTok, argTok, "cannot find the included file '" + file.string() + "'");
     }
     std::string canonical = fs::weakly_canonical(file, ec).string();
     if (ec) canonical = file.lexically_normal().string();
@@ -433,13 +446,14 @@ void DictionaryParser::include(Dictionary& d, const Token& dirTok) {
         if (s == canonical) {
             std::string chain;
             for (const std::string& f : includeStack_) chain += f + " -> ";
-            failHere(d, argTok, "include loop: " + chain + canonical);
+            failDirective(d, dirTok, argTok, "include loop: " + chain + canonical);
         }
     }
     if (static_cast<int>(includeStack_.size()) >= maxIncludeDepth)
-        failHere(d, argTok, "#include nested more than " + std::to_string(maxIncludeDepth) + " deep");
+        failDirective(d, dirTok, argTok, "#include nested more than " + std::to_string(maxIncludeDepth) + " deep");
     std::string text;
-    if (!readFile(file, text)) failHere(d, argTok, "cannot read the included file '" + file.string() + "'");
+    if (!readFile(file, text))
+        failDirective(d, dirTok, argTok, "cannot read the included file '" + file.string() + "'");
     includeStack_.push_back(canonical);
     parseText(d, text, std::make_shared<const std::string>(file.string()), file.parent_path(), includeStack_, false);
     includeStack_.pop_back();
@@ -452,17 +466,18 @@ void DictionaryParser::removeKeys(Dictionary& d, const Token& dirTok) {
     if (t && t->isPunct('(')) {
         ++i_;
         while ((t = peek()) && !t->isPunct(')')) {
-            if (!t->isWord() && !t->isString()) failHere(d, *t, "#remove ( ... ) expects keys, found " + t->describe());
+            if (!t->isWord() && !t->isString())
+                failDirective(d, dirTok, *t, "#remove ( ... ) expects keys, found " + t->describe());
             names.push_back(*t);
             ++i_;
         }
-        if (!t) failHere(d, dirTok, "#remove ( ... ) is missing its ')'");
+        if (!t) failDirective(d, dirTok, dirTok, "#remove ( ... ) is missing its ')'");
         ++i_;
     } else if (t && (t->isWord() || t->isString())) {
         names.push_back(*t);
         ++i_;
     } else {
-        failHere(d, dirTok, "#remove must be followed by a key or a list of keys ( a b \"c.*\" )");
+        failDirective(d, dirTok, dirTok, "#remove must be followed by a key or a list of keys ( a b \"c.*\" )");
     }
     auto& entries = d.impl_->entries;
     for (const Token& n : names) {
@@ -471,12 +486,11 @@ void DictionaryParser::removeKeys(Dictionary& d, const Token& dirTok) {
             try {
                 re.emplace(n.text, std::regex::ECMAScript);
             } catch (const std::regex_error&) {
-                failHere(d, n, "#remove: invalid regular expression \"" + n.text + "\"");
+                failDirective(d, dirTok, n, "#remove: invalid regular expression \"" + n.text + "\"");
             }
         }
-        std::erase_if(entries, [&](const Entry& e) {
-            return e.keyword_ == n.text || (re && std::regex_match(e.keyword_, *re));
-        });
+        std::erase_if(
+            entries, [&](const Entry& e) { return e.keyword_ == n.text || (re && std::regex_match(e.keyword_, *re)); });
     }
 }
 
@@ -533,7 +547,8 @@ double DictionaryParser::calc(const Dictionary& d, const Token& exprTok, const s
         }
         const auto& tk = r.entry->tokens();
         // A dimensioned value "[0 1 0 0 0 0 0] 2" counts as its number.
-        if (!r.entry->isDict() && !tk.empty() && tk.back().isNumber() && (tk.size() == 1 || tk[tk.size() - 2].isPunct(']')))
+        if (!r.entry->isDict() && !tk.empty() && tk.back().isNumber() &&
+            (tk.size() == 1 || tk[tk.size() - 2].isPunct(']')))
             return tk.back().number;
         throw InputError(context + "#calc \"" + exprTok.text + "\": '$" + name + "' is not a single number");
     };

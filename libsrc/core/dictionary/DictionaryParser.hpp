@@ -47,6 +47,9 @@ private:
 
     const Token* peek(std::size_t k = 0) const { return i_ + k < t_.size() ? &t_[i_ + k] : nullptr; }
     [[noreturn]] void failHere(const Dictionary& d, const Token& at, const std::string& message) const;
+    // Errors of a directive name it as the key: "key 'functions/#include': ...".
+    [[noreturn]] void failDirective(const Dictionary& d, const Token& directiveTok, const Token& at,
+                                    const std::string& message) const;
 
     void parseHeader(Dictionary& d, bool keep);
     void parseEntries(Dictionary& d, bool inBlock, int depth);

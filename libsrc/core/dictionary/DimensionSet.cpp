@@ -34,8 +34,10 @@ DimensionSet DimensionSet::parse(const std::string& text) {
     std::vector<double> x;
     bool ok = tokens.size() >= 2 && tokens.front().isPunct('[') && tokens.back().isPunct(']');
     for (std::size_t i = 1; ok && i + 1 < tokens.size(); ++i) {
-        if (!tokens[i].isNumber()) ok = false;
-        else x.push_back(tokens[i].number);
+        if (!tokens[i].isNumber())
+            ok = false;
+        else
+            x.push_back(tokens[i].number);
     }
     if (!ok) throw InputError("expected a dimension set such as [0 1 -1 0 0 0 0], found '" + text + "'");
     return fromExponents(x);

@@ -64,18 +64,24 @@ private:
         DepthGuard guard(*this);
         double v = term();
         while (true) {
-            if (accept('+')) v += term();
-            else if (accept('-')) v -= term();
-            else return v;
+            if (accept('+'))
+                v += term();
+            else if (accept('-'))
+                v -= term();
+            else
+                return v;
         }
     }
 
     double term() {
         double v = unary();
         while (true) {
-            if (accept('*')) v *= unary();
-            else if (accept('/')) v /= unary();
-            else return v;
+            if (accept('*'))
+                v *= unary();
+            else if (accept('/'))
+                v /= unary();
+            else
+                return v;
         }
     }
 

@@ -15,28 +15,43 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
-const std::string& SourcePos::fileName() const { return file ? *file : unknownFile; }
+const std::string& SourcePos::fileName() const {
+    return file ? *file : unknownFile;
+}
 
-std::string SourcePos::where() const { return fileName() + ":" + std::to_string(line); }
+std::string SourcePos::where() const {
+    return fileName() + ":" + std::to_string(line);
+}
 
 std::string Token::toSource() const {
     switch (kind) {
-        case Kind::string: return quoted(text);
-        case Kind::variable: return "$" + text;
-        case Kind::directive: return "#" + text;
-        default: return text;
+        case Kind::string:
+            return quoted(text);
+        case Kind::variable:
+            return "$" + text;
+        case Kind::directive:
+            return "#" + text;
+        default:
+            return text;
     }
 }
 
 std::string Token::describe() const {
     switch (kind) {
-        case Kind::word: return "the word '" + text + "'";
-        case Kind::string: return "the string " + quoted(text);
-        case Kind::number: return "the number " + text;
-        case Kind::punctuation: return "'" + text + "'";
-        case Kind::variable: return "the variable '$" + text + "'";
-        case Kind::directive: return "the directive '#" + text + "'";
-        case Kind::error: return text;
+        case Kind::word:
+            return "the word '" + text + "'";
+        case Kind::string:
+            return "the string " + quoted(text);
+        case Kind::number:
+            return "the number " + text;
+        case Kind::punctuation:
+            return "'" + text + "'";
+        case Kind::variable:
+            return "the variable '$" + text + "'";
+        case Kind::directive:
+            return "the directive '#" + text + "'";
+        case Kind::error:
+            return text;
     }
     return text;
 }

@@ -10,9 +10,15 @@ namespace op {
 
 namespace {
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
+bool isAlpha(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
 bool isPunctuation(char c) {
     return c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']' || c == ',';
 }
@@ -111,7 +117,8 @@ private:
         std::string value;
         ++i_;
         while (true) {
-            if (i_ >= s_.size()) return error("unterminated string (opened at line " + std::to_string(line) + ")", line);
+            if (i_ >= s_.size())
+                return error("unterminated string (opened at line " + std::to_string(line) + ")", line);
             char c = s_[i_];
             if (c == '"') break;
             if (c == '\\' && i_ + 1 < s_.size()) {
@@ -145,9 +152,12 @@ private:
             int depth = 0;
             std::size_t k = i_;
             for (; k < s_.size(); ++k) {
-                if (s_[k] == '{') ++depth;
-                else if (s_[k] == '}' && --depth == 0) break;
-                else if (s_[k] == '\n') return error("unterminated variable '${' (missing '}')", line);
+                if (s_[k] == '{')
+                    ++depth;
+                else if (s_[k] == '}' && --depth == 0)
+                    break;
+                else if (s_[k] == '\n')
+                    return error("unterminated variable '${' (missing '}')", line);
             }
             if (k >= s_.size()) return error("unterminated variable '${' (missing '}')", line);
             name = s_.substr(i_, k + 1 - i_);
@@ -203,7 +213,13 @@ private:
             if (isSpace(c) || c == '"' || c == '\'' || c == ';' || c == '{' || c == '}' || c == '[' || c == ']' ||
                 commentStart(i_) || static_cast<unsigned char>(c) < 0x20)
                 break;
-            if (c == '(') ++depth;
+            if (c == '(') {
+                // "3(1 2 3)" is a size followed by a list, as in OpenFOAM's sized lists.
+                Token probe;
+                probe.text = s_.substr(begin, i_ - begin);
+                if (depth == 0 && classifyNumber(probe)) break;
+                ++depth;
+            }
             if (c == ')') {
                 if (depth == 0) break;
                 --depth;
@@ -246,8 +262,10 @@ bool classifyNumber(Token& t) {
     const char* first = s.data() + (s[0] == '+' ? 1 : 0);
     double v = 0;
     auto [p, ec] = std::from_chars(first, s.data() + n, v);
-    if (ec == std::errc::result_out_of_range) v = std::strtod(std::string(first, s.data() + n).c_str(), nullptr);
-    else if (ec != std::errc() || p != s.data() + n) return false;
+    if (ec == std::errc::result_out_of_range)
+        v = std::strtod(std::string(first, s.data() + n).c_str(), nullptr);
+    else if (ec != std::errc() || p != s.data() + n)
+        return false;
     if (!std::isfinite(v)) {
         t.kind = Token::Kind::error;
         t.text = "the number " + s + " is out of range";

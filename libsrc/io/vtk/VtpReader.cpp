@@ -315,6 +315,11 @@ public:
         return v;
     }
 
+    // Checks that an array we do not otherwise need (e.g. Verts) lies wholly inside the file, to catch truncation.
+    void checkPresent(const XmlArray& a) const {
+        if (attr(a.attrs, "format", "ascii") == "appended") appendedBlock(a, attr(a.attrs, "Name", "(unnamed)"));
+    }
+
 private:
     std::uint64_t readHeader(const std::uint8_t* p) const {
         if (headerBytes_ == 4) {
@@ -508,6 +513,8 @@ VtpFileInfo readVtp(const std::filesystem::path& file, ParticleSet<Dim>& set, co
             points = &a;
         } else if (a.parent == "PointData") {
             pointData.push_back(&a);
+        } else {
+            decoder.checkPresent(a);
         }
     }
     if (info.dimension != 0 && info.dimension != Dim) {
@@ -538,7 +545,10 @@ VtpFileInfo readVtp(const std::filesystem::path& file, ParticleSet<Dim>& set, co
         const bool isIds = name == vtp::idsName, isKinds = name == vtp::kindsName;
         FieldType ft = FieldType::scalar;
         const bool isField = vtp::fieldTypeFromName(opType, ft);
-        if (!isIds && !isKinds && !isField && opType != vtp::intFieldType) continue;  // foreign array: not ours
+        if (!isIds && !isKinds && !isField && opType != vtp::intFieldType) {  // foreign array: not ours
+            decoder.checkPresent(*a);
+            continue;
+        }
         Values v = decoder.decode(*a, n);
         if (isIds || isKinds || opType == vtp::intFieldType) {
             if (v.isFloat || v.nComp != 1) ctx.fail("array '" + name + "' must hold one integer per particle");

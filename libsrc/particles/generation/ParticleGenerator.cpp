@@ -11,7 +11,9 @@
 namespace op {
 
 int readDimension(const Dictionary& dict) {
-    return static_cast<int>(std::stoi(dict.getChoice("dimension", {"2", "3"})));
+    const int dim = dict.get<int>("dimension");
+    if (dim != 2 && dim != 3) dict.failAt("dimension", "dimension must be 2 or 3, found " + std::to_string(dim));
+    return dim;
 }
 
 GeneratorSettings readGeneratorSettings(const Dictionary& dict) {

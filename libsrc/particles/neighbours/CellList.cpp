@@ -16,7 +16,9 @@ namespace {
 // particles just under one search radius apart can never place them two cells apart.
 constexpr double cellMargin = 1e-10;
 
-const char* axisName(int d) { return d == 0 ? "x" : d == 1 ? "y" : "z"; }
+const char* axisName(int d) {
+    return d == 0 ? "x" : d == 1 ? "y" : "z";
+}
 
 }  // namespace
 
@@ -41,8 +43,7 @@ CellList<Dim>::CellList(double searchRadius, const PeriodicBox<Dim>& box, double
         if (n < 3.0) {
             std::ostringstream msg;
             msg << "the periodic box is too small for the kernel support: along " << axisName(d) << " its length " << L
-                << " must be at least three support radii (3 x " << rc_ + skin_ << " = " << 3.0 * (rc_ + skin_)
-                << ")";
+                << " must be at least three support radii (3 x " << rc_ + skin_ << " = " << 3.0 * (rc_ + skin_) << ")";
             throw InputError(msg.str());
         }
         if (n > static_cast<double>(std::numeric_limits<int>::max() / 4)) {

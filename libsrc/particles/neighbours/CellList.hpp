@@ -12,6 +12,7 @@
 // Particles may move between rebuilds by less than skin/2 each: cells are sized for searchRadius + skin while
 // the distance test uses the current positions and searchRadius. Periodic positions are wrapped into [lo, hi)
 // only when sorting; between rebuilds they may stray outside, the per-range image shift stays right.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -21,6 +22,15 @@
 #include "particles/neighbours/PeriodicBox.hpp"
 
 namespace op {
+
+// |r|^2 summed in axis order. The neighbour search decides r2 < rc^2 with exactly this arithmetic, so a brute
+// force check (or any code that must agree on the cut-off to the last bit) should use it too.
+template <int Dim>
+inline double squaredLength(const Vec<Dim>& r) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) r2 += r[d] * r[d];
+    return r2;
+}
 
 template <int Dim>
 class CellList {
@@ -102,18 +112,29 @@ template <class F>
 void CellList<Dim>::visitRange(std::size_t i, std::size_t b, std::size_t e, const std::array<const double*, Dim>& x,
                                const std::array<double, Dim>& xi, const std::array<double, Dim>& shift, double rc2,
                                F& f) {
-    // Split around i instead of testing j != i in the loop.
-    const std::size_t mid = (i >= b && i < e) ? i : e;
-    auto loop = [&](std::size_t from, std::size_t to) {
+    // Two passes per chunk keep the distance test free of unpredictable branches: the first (vectorisable)
+    // compacts the indices within range, the second calls f for those only.
+    constexpr std::size_t chunk = 128;
+    std::array<std::size_t, chunk> hit;
+    std::array<double, chunk> hitR2;
+    for (std::size_t from = b; from < e; from += chunk) {
+        const std::size_t to = std::min(e, from + chunk);
+        std::size_t n = 0;
         for (std::size_t j = from; j < to; ++j) {
             Vec<Dim> rij;
             for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
-            const double r2 = rij.squaredNorm();
-            if (r2 < rc2) f(j, static_cast<const Vec<Dim>&>(rij), r2);
+            const double r2 = squaredLength<Dim>(rij);
+            hit[n] = j;
+            hitR2[n] = r2;
+            n += static_cast<std::size_t>((r2 < rc2) & (j != i));
         }
-    };
-    loop(b, mid);
-    if (mid != e) loop(mid + 1, e);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t j = hit[k];
+            Vec<Dim> rij;
+            for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
+            f(j, static_cast<const Vec<Dim>&>(rij), hitR2[k]);
+        }
+    }
 }
 
 template <int Dim>
@@ -143,7 +164,7 @@ void CellList<Dim>::visitKind(std::size_t i, int kind, F& f) const {
         const int cx = c[0];
         if (!periodicX || (cx > 0 && cx < nx - 1)) {
             const int x0 = cx > 0 ? cx - 1 : 0;
-            const int x1 = cx < nx - 1 ? cx : nx - 1;
+            const int x1 = cx < nx - 1 ? cx + 1 : nx - 1;
             visitRange(i, S[rowBase + x0], S[rowBase + x1 + 1], x, xi, shift, rc2_, f);
             return;
         }

@@ -20,16 +20,17 @@ struct ScopedEnv {
         setenv(name.c_str(), value.c_str(), 1);
     }
     ~ScopedEnv() {
-        if (old) setenv(name.c_str(), old->c_str(), 1);
-        else unsetenv(name.c_str());
+        if (old)
+            setenv(name.c_str(), old->c_str(), 1);
+        else
+            unsetenv(name.c_str());
     }
 };
 }  // namespace
 
 TEST_CASE("tokenizer splits words, strings, numbers, punctuation, variables and directives", "[dictionary]") {
     auto file = std::make_shared<const std::string>("t");
-    auto t = op::tokenize("div(phi,U) \"a \\\"b\\\"\" 1e-06 -3 ( ) [ ] ; $a/b ${c} #include // c\n/* x\n y */ w",
-                          file);
+    auto t = op::tokenize("div(phi,U) \"a \\\"b\\\"\" 1e-06 -3 ( ) [ ] ; $a/b ${c} #include // c\n/* x\n y */ w", file);
     REQUIRE(t.size() == 13);
     CHECK(t[0].kind == Token::Kind::word);
     CHECK(t[0].text == "div(phi,U)");
@@ -70,7 +71,7 @@ TEST_CASE("tokenizer splits words, strings, numbers, punctuation, variables and 
 }
 
 TEST_CASE("primitive entries, sub-dictionaries, comments and stray semicolons", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         // a comment
         a 1; ;;
         b   two words ;   /* block
@@ -81,9 +82,9 @@ TEST_CASE("primitive entries, sub-dictionaries, comments and stray semicolons", 
         topWall { type special; }
         div(phi,U) Gauss linear;
         empty;
-    )");
-    CHECK(d.keys() == std::vector<std::string>{"a", "b", "sub", "(inlet|outlet)", ".*Wall", "topWall", "div(phi,U)",
-                                              "empty"});
+    )D");
+    CHECK(d.keys() ==
+          std::vector<std::string>{"a", "b", "sub", "(inlet|outlet)", ".*Wall", "topWall", "div(phi,U)", "empty"});
     CHECK(d.get<int>("a") == 1);
     CHECK(op::joinTokens(d.findEntry("b")->tokens()) == "two words");
     CHECK(d.subDict("sub").subDict("inner").get<int>("y") == 2);
@@ -100,23 +101,23 @@ TEST_CASE("primitive entries, sub-dictionaries, comments and stray semicolons", 
 }
 
 TEST_CASE("regex keys: the last matching pattern wins", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         ".*"   1;
         "p.*"  2;
         "pr.*" 3;
-    )");
+    )D");
     CHECK(d.get<int>("prgh") == 3);
     CHECK(d.get<int>("pq") == 2);
     CHECK(d.get<int>("U") == 1);
 }
 
 TEST_CASE("duplicate keys: later primitives win, sub-dictionaries merge recursively", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         a 1;
         s { x 1; y 1; t { p 1; } }
         a 2;
         s { y 2; z 2; t { q 2; } }
-    )");
+    )D");
     CHECK(d.get<int>("a") == 2);
     CHECK(d.keys() == std::vector<std::string>{"a", "s"});
     const auto& s = d.subDict("s");
@@ -128,7 +129,7 @@ TEST_CASE("duplicate keys: later primitives win, sub-dictionaries merge recursiv
 }
 
 TEST_CASE("lists, vectors, tensors and dimension sets", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         l1 (1 2 3.5);
         l2 3(4 5 6);
         l3 4{1.5};
@@ -145,7 +146,7 @@ TEST_CASE("lists, vectors, tensors and dimension sets", "[dictionary]") {
         nu nu [0 2 -1 0 0] 1e-06;
         g [0 1 -2 0 0 0 0] (0 -9.81 0);
         field nonuniform List<scalar> 2(1 2);
-    )");
+    )D");
     CHECK(d.get<std::vector<double>>("l1") == std::vector<double>{1, 2, 3.5});
     CHECK(d.get<std::vector<double>>("l2") == std::vector<double>{4, 5, 6});
     CHECK(d.get<std::vector<double>>("l3") == std::vector<double>{1.5, 1.5, 1.5, 1.5});
@@ -173,7 +174,7 @@ TEST_CASE("lists, vectors, tensors and dimension sets", "[dictionary]") {
 
 TEST_CASE("$variables: upward look-up, slash scoping, environment fallback", "[dictionary]") {
     ScopedEnv env("OP_TEST_DICT_ENV", "fromEnv");
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         internalField uniform (1 0 0);
         top 5;
         a { b 7; c { d 9; } }
@@ -187,7 +188,7 @@ TEST_CASE("$variables: upward look-up, slash scoping, environment fallback", "[d
         }
         env $OP_TEST_DICT_ENV;
         list ($top $a/b 3);
-    )");
+    )D");
     const auto& bf = d.subDict("boundaryField");
     CHECK(op::joinTokens(bf.subDict("inlet").findEntry("value")->tokens()) == "uniform (1 0 0)");
     CHECK(bf.get<int>("x") == 7);
@@ -201,13 +202,13 @@ TEST_CASE("$variables: upward look-up, slash scoping, environment fallback", "[d
 }
 
 TEST_CASE("$sub; copies entries; key $dict; copies a dictionary; $var { } names a key", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         p { solver PCG; tolerance 1e-6; relTol 0.05; }
         pFinal { $p; relTol 0; }
         copy $p;
         name patchA;
         $name { type wall; }
-    )");
+    )D");
     const auto& pf = d.subDict("pFinal");
     CHECK(pf.get<std::string>("solver") == "PCG");
     CHECK(pf.get<double>("tolerance") == 1e-6);
@@ -218,16 +219,16 @@ TEST_CASE("$sub; copies entries; key $dict; copies a dictionary; $var { } names 
 }
 
 TEST_CASE("#remove takes a key or a list of keys and patterns", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         a 1; b 2; c1 3; c2 4; d 5; e 6;
         #remove a
         #remove (b "c.*" e)
-    )");
+    )D");
     CHECK(d.keys() == std::vector<std::string>{"d"});
 }
 
 TEST_CASE("#calc evaluates arithmetic with $variables", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         a 3;
         b 16;
         s { h 0.5; }
@@ -238,7 +239,7 @@ TEST_CASE("#calc evaluates arithmetic with $variables", "[dictionary]") {
         v (1 #calc "$a + 1" 0);
         w #calc #{ floor(2.7) + ceil(0.2) + abs(-1) + min(4, 5) #};
         t #calc "sin(0) + cos(0) + tan(0) + exp(0) + log(1)";
-    )");
+    )D");
     CHECK(d.get<double>("x") == 10);
     CHECK(d.get<double>("y") == Approx(-4 + 8 - 2));
     CHECK(d.get<double>("z") == Approx(3 * 3.141592653589793));
@@ -285,14 +286,14 @@ TEST_CASE("the FoamFile header is optional and is checked when present", "[dicti
 }
 
 TEST_CASE("toString writes text that parses back to the same dictionary", "[dictionary]") {
-    auto d = Dictionary::fromString(R"(
+    auto d = Dictionary::fromString(R"D(
         FoamFile { format ascii; class dictionary; object x; }
         a 1e-06;
         s "with \"quotes\"";
         l (1 2 (3 4));
         "p.*" { x [0 1 0 0 0 0 0] 2; }
         sub { deeper { w word; } }
-    )");
+    )D");
     std::string text = d.toString();
     auto e = Dictionary::fromString(text);
     CHECK(e.toString() == text);

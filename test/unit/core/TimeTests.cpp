@@ -143,7 +143,7 @@ TEST_CASE("controlDict keys are read and checked", "[time]") {
     time.setDeltaT(1.0);
     CHECK(time.deltaT() == 0.01);  // maxDeltaT
 
-    writeFile(dir / "system" / "controlDict", "endTme 2;\ndeltaT 1e-3;\nendTime 1;\n");
+    writeFile(dir / "system" / "controlDict", "endTme 2;\ndeltaT 1e-3;\nendTime 1;\nwriteInterval 1;\n");
     try {
         Time bad(dir);
         FAIL("a misspelled key must stop the run");
@@ -152,12 +152,12 @@ TEST_CASE("controlDict keys are read and checked", "[time]") {
         CHECK_THAT(msg, Catch::Contains("controlDict"));
         CHECK_THAT(msg, Catch::Contains("endTme"));
         CHECK_THAT(msg, Catch::Contains("endTime"));
-        CHECK_THAT(msg, Catch::Contains("line 1"));
+        CHECK_THAT(msg, Catch::Contains("controlDict:1:"));
     }
-    writeFile(dir / "system" / "controlDict", "endTime 1;\ndeltaT 1e-3;\nwriteControl sometimes;\n");
-    CHECK_THROWS_WITH(Time(dir), Catch::Contains("adjustableRunTime") && Catch::Contains("line 3"));
-    writeFile(dir / "system" / "controlDict", "endTime 1;\ndeltaT -1;\n");
-    CHECK_THROWS_WITH(Time(dir), Catch::Contains("deltaT") && Catch::Contains("line 2"));
+    writeFile(dir / "system" / "controlDict", "endTime 1;\ndeltaT 1e-3;\nwriteControl sometimes;\nwriteInterval 1;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("adjustableRunTime") && Catch::Contains("controlDict:3:"));
+    writeFile(dir / "system" / "controlDict", "endTime 1;\ndeltaT -1;\nwriteInterval 1;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("deltaT") && Catch::Contains("controlDict:2:"));
     fs::remove(dir / "system" / "controlDict");
     CHECK_THROWS_AS(Time(dir), op::InputError);
 }
@@ -187,4 +187,13 @@ TEST_CASE("startFrom latestTime picks the newest numeric folder", "[time]") {
     Time time(dir, controls(WriteControl::timeStep, 10, 0.1, 1));
     CHECK(time.value() == 2);
     CHECK(time.startTimeName() == "2");
+}
+
+TEST_CASE("the annotated controlDict users copy is valid", "[time]") {
+    const auto dir = freshCase("annotated");
+    fs::copy_file(fs::path(OP_SOURCE_DIR) / "etc" / "caseDicts" / "annotated" / "controlDict", dir / "system" / "controlDict");
+    Time time(dir);
+    CHECK(time.controls().writeControl == WriteControl::adjustableRunTime);
+    CHECK(time.controls().maxCo == 0.2);
+    CHECK(time.functions().found("stats"));
 }

@@ -98,16 +98,24 @@ TEST_CASE("generation errors name the file, the line and the key", "[generator]"
         return std::string("no error");
     };
     const std::string unknownShape = message("dimension 2;\nspacing 0.1;\nregions\n{\n  a { type cube; kind fluid; }\n}\n");
-    CHECK_THAT(unknownShape, Catch::Contains("genParticlesDict") && Catch::Contains("line 5") && Catch::Contains("type") &&
+    CHECK_THAT(unknownShape, Catch::Contains("genParticlesDict") && Catch::Contains(":5:") && Catch::Contains("type") &&
                                  Catch::Contains("box") && Catch::Contains("polygon"));
     const std::string badKind = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind liquid; min (0 0); max (1 1); } }\n");
-    CHECK_THAT(badKind, Catch::Contains("kind") && Catch::Contains("fluid") && Catch::Contains("line 3"));
+    CHECK_THAT(badKind, Catch::Contains("kind") && Catch::Contains("fluid") && Catch::Contains(":3:"));
     const std::string empty = message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
     CHECK_THAT(empty, Catch::Contains("holds no particle"));
     const std::string badField = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 5); } } }\n");
-    CHECK_THAT(badField, Catch::Contains("line 4") && Catch::Contains("'") );
+    CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("'") );
     const std::string misspelt = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
     CHECK_THAT(misspelt, Catch::Contains("materal") && Catch::Contains("material"));
     const std::string badDim = message("dimension 4;\nspacing 0.1;\nregions {}\n");
-    CHECK_THAT(badDim, Catch::Contains("dimension") && Catch::Contains("line 1"));
+    CHECK_THAT(badDim, Catch::Contains("dimension") && Catch::Contains(":1:"));
+}
+
+TEST_CASE("the annotated genParticlesDict users copy is valid", "[generator]") {
+    const auto d = Dictionary::fromFile(std::filesystem::path(OP_SOURCE_DIR) / "etc/caseDicts/annotated/genParticlesDict");
+    const auto g = op::generateParticles<2>(d, ".");
+    d.checkUnused({"FoamFile"});
+    const double holeArea = M_PI * 0.01;
+    CHECK(g.particles.count(ParticleKind::fluid) == Approx((2.0 - holeArea) / 1e-4).epsilon(0.002));
 }

@@ -1,6 +1,6 @@
 // Cell-list neighbour search against brute force (with minimum image), in 2D and 3D, periodic and not.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -68,7 +68,7 @@ std::set<Pair> bruteForce(const op::ParticleSet<Dim>& s, double rc, const op::Pe
     for (std::size_t i = 0; i < s.size(); ++i)
         for (std::size_t j = 0; j < s.size(); ++j) {
             if (i == j || (kind >= 0 && s.kinds()[j] != kind)) continue;
-            if (separation(s, i, j, box).squaredNorm() < rc * rc) pairs.insert({s.ids()[i], s.ids()[j]});
+            if (op::squaredLength<Dim>(separation(s, i, j, box)) < rc * rc) pairs.insert({s.ids()[i], s.ids()[j]});
         }
     return pairs;
 }
@@ -84,7 +84,7 @@ std::set<Pair> cellListPairs(const op::CellList<Dim>& cells, const op::ParticleS
     for (std::size_t i = 0; i < N; ++i) {
         auto visit = [&](std::size_t j, const op::Vec<Dim>& rij, double r2) {
             const op::Vec<Dim> expected = separation(s, i, j, box);
-            if (j == i || rij != expected || r2 != expected.squaredNorm()) bad[i]++;
+            if (j == i || rij != expected || r2 != op::squaredLength<Dim>(expected)) bad[i]++;
             if (kind >= 0 && s.kinds()[j] != kind) bad[i]++;
             found[i].push_back({s.ids()[i], s.ids()[j]});
         };
@@ -210,7 +210,9 @@ op::PeriodicBox<Dim> periodicOn(std::initializer_list<int> axes, double lo, doub
 }  // namespace
 
 TEST_CASE("cell list equals brute force on random sets", "[neighbours]") {
-    SECTION("2D open") { compareWithBruteForce<2>(randomPoints<2>(1500, 0.0, 1.0, 1), 0.061, {}, 3); }
+    SECTION("2D open") {
+        compareWithBruteForce<2>(randomPoints<2>(1500, 0.0, 1.0, 1), 0.061, {}, 3);
+    }
     SECTION("2D periodic in x") {
         compareWithBruteForce<2>(randomPoints<2>(1500, -0.5, 1.5, 2), 0.07, periodicOn<2>({0}, 0.0, 1.0), 2);
     }
@@ -220,7 +222,9 @@ TEST_CASE("cell list equals brute force on random sets", "[neighbours]") {
     SECTION("2D periodic on both axes, three cells") {
         compareWithBruteForce<2>(randomPoints<2>(600, 0.0, 1.0, 4), 0.3, periodicOn<2>({0, 1}, 0.0, 1.0), 3);
     }
-    SECTION("3D open") { compareWithBruteForce<3>(randomPoints<3>(2000, 0.0, 1.0, 5), 0.13, {}, 3); }
+    SECTION("3D open") {
+        compareWithBruteForce<3>(randomPoints<3>(2000, 0.0, 1.0, 5), 0.13, {}, 3);
+    }
     SECTION("3D periodic in z") {
         compareWithBruteForce<3>(randomPoints<3>(2000, 0.0, 1.0, 6), 0.15, periodicOn<3>({2}, 0.0, 1.0), 2);
     }
@@ -234,15 +238,21 @@ TEST_CASE("cell list equals brute force on random sets", "[neighbours]") {
 
 TEST_CASE("cell list equals brute force on lattices with coincident particles", "[neighbours]") {
     // dx = 0.1 with rc = 0.2 or 0.3: particles sit on cell boundaries and many pairs are one rc apart.
-    SECTION("2D open, rc = 2 dx") { compareWithBruteForce<2>(latticePoints<2>(30, 0.1), 0.2, {}, 3); }
-    SECTION("2D open, rc = 3 dx") { compareWithBruteForce<2>(latticePoints<2>(30, 0.1), 0.3, {}, 2); }
+    SECTION("2D open, rc = 2 dx") {
+        compareWithBruteForce<2>(latticePoints<2>(30, 0.1), 0.2, {}, 3);
+    }
+    SECTION("2D open, rc = 3 dx") {
+        compareWithBruteForce<2>(latticePoints<2>(30, 0.1), 0.3, {}, 2);
+    }
     SECTION("2D periodic on both axes") {
         compareWithBruteForce<2>(latticePoints<2>(30, 0.1), 0.25, periodicOn<2>({0, 1}, 0.0, 3.0), 3);
     }
     SECTION("2D periodic, box of exactly three search radii") {
         compareWithBruteForce<2>(latticePoints<2>(12, 0.25), 1.0 - 1e-9, periodicOn<2>({0, 1}, 0.0, 3.0), 2);
     }
-    SECTION("3D open") { compareWithBruteForce<3>(latticePoints<3>(12, 0.1), 0.2, {}, 3); }
+    SECTION("3D open") {
+        compareWithBruteForce<3>(latticePoints<3>(12, 0.1), 0.2, {}, 3);
+    }
     SECTION("3D periodic in x") {
         compareWithBruteForce<3>(latticePoints<3>(12, 0.1), 0.3, periodicOn<3>({0}, 0.0, 1.2), 4);
     }

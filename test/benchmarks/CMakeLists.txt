@@ -1,0 +1,4 @@
+# Micro-benchmarks: built with the tests, installed, never run by ctest.
+add_executable(neighbourSearchBenchmark neighbourSearchBenchmark.cpp)
+target_link_libraries(neighbourSearchBenchmark PRIVATE op_core op_particles)
+install(TARGETS neighbourSearchBenchmark RUNTIME DESTINATION ${OP_INSTALL_BIN})

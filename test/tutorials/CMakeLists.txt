@@ -1,0 +1,22 @@
+# Every tutorial with a validate step is a ctest test: a copy of the case runs its Allrun -test (the coarse variant)
+# in the build tree, then its validate step, which fails the test when the result is outside its tolerance.
+file(GLOB tutorial_allruns CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tutorials/*/*/Allrun)
+set(app_dirs "")
+foreach(app genParticles opDictionary)
+  if(TARGET ${app})
+    list(APPEND app_dirs "$<TARGET_FILE_DIR:${app}>")
+  endif()
+endforeach()
+list(JOIN app_dirs ":" app_path)
+
+foreach(allrun IN LISTS tutorial_allruns)
+  get_filename_component(case_dir ${allrun} DIRECTORY)
+  if(NOT EXISTS ${case_dir}/validate)
+    continue()
+  endif()
+  file(RELATIVE_PATH case_name ${CMAKE_SOURCE_DIR}/tutorials ${case_dir})
+  add_test(NAME "tutorial: ${case_name}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${case_dir} ${CMAKE_CURRENT_BINARY_DIR}/${case_name})
+  set_tests_properties("tutorial: ${case_name}" PROPERTIES LABELS "tutorial;validation"
+                       ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
+endforeach()
