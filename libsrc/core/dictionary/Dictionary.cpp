@@ -95,24 +95,49 @@ Dictionary& Dictionary::operator=(const Dictionary& o) {
     fresh->endLine = o.impl_->endLine;
     fresh->used = o.impl_->used;
     fresh->requested = o.impl_->requested;
+    fresh->referenced = o.impl_->referenced;
     fresh->patterns = o.impl_->patterns;
     if (o.impl_->header) fresh->header = std::make_unique<Dictionary>(*o.impl_->header);
+    // Build the copy completely before dropping the old state: `o` may live inside it.
+    for (const Entry& e : o.impl_->entries) fresh->entries.push_back(P::cloneEntry(e));
+    for (Entry& e : fresh->entries)
+        if (e.isDict()) P::impl(e.dict()).parent = fresh.get();
+    if (fresh->header) P::impl(*fresh->header).parent = fresh.get();
     impl_ = std::move(fresh);
-    for (const Entry& e : o.impl_->entries) impl_->entries.push_back(P::cloneEntry(e));
-    for (Entry& e : impl_->entries)
-        if (e.isDict()) P::impl(e.dict()).parent = impl_.get();
-    if (impl_->header) P::impl(*impl_->header).parent = impl_.get();
     return *this;
 }
 
-Dictionary::Dictionary(Dictionary&& o) noexcept : impl_(std::move(o.impl_)) {
-    if (impl_) impl_->self = this;
+// A moved dictionary stands alone (keeping its key path for messages), unless it is assigned into a
+// sub-dictionary, which keeps its place; the source may even live inside the target.
+Dictionary::Dictionary(Dictionary&& o) noexcept {
+    if (!o.impl_) return;
+    std::string path = o.keyPath();
+    impl_ = std::move(o.impl_);
+    impl_->self = this;
+    if (impl_->parent) impl_->detachedPath = std::move(path);
+    impl_->parent = nullptr;
+    o.resetEmpty();
 }
 
 Dictionary& Dictionary::operator=(Dictionary&& o) noexcept {
-    impl_ = std::move(o.impl_);
-    if (impl_) impl_->self = this;
+    if (this == &o || !o.impl_) return *this;
+    Impl* place = impl_ ? impl_->parent : nullptr;
+    std::string keyword = place ? impl_->keyword : o.impl_->keyword;
+    std::string path = o.keyPath();
+    std::unique_ptr<Impl> incoming = std::move(o.impl_);
+    incoming->self = this;
+    incoming->parent = place;
+    incoming->keyword = std::move(keyword);
+    if (!place) incoming->detachedPath = std::move(path);
+    o.resetEmpty();
+    impl_ = std::move(incoming);
     return *this;
+}
+
+// A moved-from dictionary is empty but usable (the allocation is tiny; failing it terminates).
+void Dictionary::resetEmpty() noexcept {
+    impl_ = std::make_unique<Impl>();
+    impl_->self = this;
 }
 
 Dictionary Dictionary::fromFile(const fs::path& file) {
@@ -233,6 +258,7 @@ void Dictionary::markUsed(const std::string& key) const {
 void Dictionary::checkUnused(const std::vector<std::string>& ignore) const {
     for (const Entry& e : impl_->entries) {
         if (std::find(ignore.begin(), ignore.end(), e.keyword()) != ignore.end()) continue;
+        if (impl_->referenced.count(e.keyword()) && !impl_->used.count(e.keyword())) continue;
         if (!impl_->used.count(e.keyword())) {
             std::vector<std::string> candidates;
             for (const std::string& r : impl_->requested)

@@ -149,6 +149,7 @@ private:
     // Find a key for a look-up: records the request and marks the entry used.
     const Entry* lookupIfPresent(const std::string& key) const;
     const Entry& lookup(const std::string& key) const;  // throws, listing the keys present
+    void resetEmpty() noexcept;
     std::unique_ptr<Impl> impl_;
 };
 

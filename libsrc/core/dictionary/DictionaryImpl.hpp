@@ -19,6 +19,9 @@ struct Dictionary::Impl {
     std::unique_ptr<Dictionary> header;
     mutable std::set<std::string> used;       // keywords of entries that were looked up
     mutable std::set<std::string> requested;  // every key asked for, present or not (for suggestions)
+    // Keywords of entries that a $variable or #calc referred to: they are the user's named values (`a 1;` then
+    // `max ($a 2);`), so checkUnused does not report them even if the application never reads them itself.
+    mutable std::set<std::string> referenced;
     mutable std::map<std::string, std::regex> patterns;
 };
 

@@ -162,11 +162,13 @@ DictionaryParser::Resolved DictionaryParser::resolve(const Dictionary& scope, co
         }
         if (part.empty()) return {nullptr, nullptr, "empty name between '/'"};
         const Entry* e = nullptr;
+        const Dictionary* owner = nullptr;
         if (upward) {
-            for (const Dictionary* s = cur; s && !e; s = s->parent()) e = findExact(*s, part);
+            for (const Dictionary* s = cur; s && !e; s = s->parent()) e = findExact(*s, part), owner = s;
         } else {
-            e = findExact(*cur, part);
+            e = findExact(*cur, part), owner = cur;
         }
+        if (e) owner->impl_->referenced.insert(part);
         upward = false;
         if (!e) return {nullptr, nullptr, "'" + part + "' not found"};
         if (k + 1 == parts.size()) return {e, nullptr, ""};

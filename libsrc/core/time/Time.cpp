@@ -166,9 +166,11 @@ void Time::setDeltaT(double dt) {
         const double n = std::ceil(remaining / dt - 1e-9);
         if (n >= 1 && n < 1e15) dt = std::min(dt, remaining / n);
     };
+    // Only the nearer target counts: shortening for a farther one would spoil the landing on the nearer.
+    double target = controls_.stopAt == StopAt::endTime ? controls_.endTime : 1e300;
     if (controls_.writeControl == WriteControl::adjustableRunTime)
-        landOn(timeOrigin_ + static_cast<double>(writeTimeIndex_ + 1) * controls_.writeInterval);
-    if (controls_.stopAt == StopAt::endTime) landOn(controls_.endTime);
+        target = std::min(target, timeOrigin_ + static_cast<double>(writeTimeIndex_ + 1) * controls_.writeInterval);
+    if (target < 1e300) landOn(target);
     deltaT_ = dt;
 }
 

@@ -308,6 +308,7 @@ TEST_CASE("copies and moves keep parents and key paths", "[dictionary]") {
     auto d = Dictionary::fromString("a { b { c 1; } }");
     Dictionary copy = d;
     Dictionary moved = std::move(copy);
+    CHECK(copy.keys().empty());  // NOLINT(bugprone-use-after-move): moved-from is empty and usable
     const auto& b = moved.subDict("a").subDict("b");
     CHECK(b.keyPath() == "a/b");
     CHECK(b.parent()->parent() == &moved);
@@ -315,6 +316,15 @@ TEST_CASE("copies and moves keep parents and key paths", "[dictionary]") {
     CHECK(sub.keyPath() == "a");
     CHECK(sub.subDict("b").keyPath() == "a/b");
     CHECK(sub.parent() == nullptr);
+    // assigning a dictionary its own sub-dictionary
+    sub = sub.subDict("b");
+    CHECK(sub.get<int>("c") == 1);
+    CHECK(sub.keyPath() == "a/b");
+    Dictionary whole = d;
+    whole = std::move(const_cast<Dictionary&>(whole.subDict("a")));
+    CHECK(whole.subDict("b").get<int>("c") == 1);
+    CHECK(whole.keyPath() == "a");
+    CHECK(whole.parent() == nullptr);
 }
 
 TEST_CASE("set, addSubDict and remove modify a dictionary", "[dictionary]") {
