@@ -1,5 +1,6 @@
-# Unit tests: one Catch2 executable per library module (test/unit/<module>/*.cpp), each ctest case labelled
-# "fast" unless its Catch2 tags contain [long]. Validation tests of the tutorials are added by test/validation.
+# Unit tests: one Catch2 executable per library module (test/unit/<module>/*.cpp), every Catch2 test case a ctest
+# test labelled "fast" (the edit loop: ./Alltest -fast). Unit tests must stay fast; what takes longer is a tutorial
+# validation (test/tutorials, label "tutorial") or a benchmark (test/benchmarks, not a test).
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
@@ -24,9 +25,7 @@ foreach(module core particles io functionObjects)
   endforeach()
   target_link_libraries(${exe} PRIVATE op_catch_main)
   target_compile_definitions(${exe} PRIVATE OP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  catch_discover_tests(${exe} TEST_SPEC "~[long]" TEST_PREFIX "${module}: " PROPERTIES LABELS "fast;unit"
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  catch_discover_tests(${exe} TEST_SPEC "[long]" TEST_PREFIX "${module} (long): " PROPERTIES LABELS "long;unit"
+  catch_discover_tests(${exe} TEST_PREFIX "${module}: " PROPERTIES LABELS fast
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 

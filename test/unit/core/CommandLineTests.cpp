@@ -42,7 +42,7 @@ TEST_CASE("bad command lines give clear errors", "[commandLine]") {
     CHECK_THROWS_AS(parsed({"-dict"}), op::InputError);
 }
 
-TEST_CASE("-help prints the sorted options and stops", "[commandLine]") {
+TEST_CASE("the help option prints the sorted options and stops", "[commandLine]") {
     bool help = false;
     parsed({"-help"}, &help);
     CHECK(help);
