@@ -1,0 +1,49 @@
+#pragma once
+// What a delta-SPH run holds: the particles (fluid, then walls, contiguous), the physical constants, the numerical
+// choices, and handles to the fields the passes read and write. Function objects receive it read-only.
+//
+// Fields (all double; names as written to the .vtp files):
+//   fluid and wall: position, velocity, density, pressure, mass, volume
+//   fluid:          acceleration, densityRate (the last evaluated rates; written so a restart is exact)
+//   wall:           wallVelocity (the velocity the fluid sees: prescribed, or the no-slip mirror), wallAcceleration
+#include <string>
+
+#include "core/Vector.hpp"
+#include "fluid/EquationOfState.hpp"
+#include "particles/ParticleSet.hpp"
+#include "particles/neighbours/CellList.hpp"
+
+namespace op {
+
+enum class DensityDiffusion { none, molteniColagrossi, antuono, fourtakas };
+enum class WallSlip { noSlip, freeSlip };
+
+struct FluidParameters {
+    double rho0 = 1000;           // reference density [kg/m^3]
+    double c0 = 0;                // numerical sound speed [m/s]
+    double dx = 0;                // particle spacing [m]
+    double h = 0;                 // smoothing length [m]
+    double supportRadius = 0;     // kernel support [m]
+    std::string kernel;           // kernel name (renormalisedGaussian, wendlandC2, cubicSpline)
+    double alpha = 0;             // artificial viscosity (alpha h c0 rho0 pi_ij)
+    double delta = 0;             // density diffusion (delta h c0 D_i)
+    DensityDiffusion diffusion = DensityDiffusion::antuono;
+    WallSlip slip = WallSlip::noSlip;
+    EquationOfState eos;
+};
+
+template <int Dim>
+struct FluidScene {
+    ParticleSet<Dim> particles;
+    FluidParameters parameters;
+    Vec<Dim> gravity = Vec<Dim>::Zero();
+
+    // Ranges of the two kinds (valid after every sort).
+    std::size_t fluidBegin() const { return particles.kindBegin(ParticleKind::fluid); }
+    std::size_t fluidEnd() const { return particles.kindEnd(ParticleKind::fluid); }
+    std::size_t wallBegin() const { return particles.kindBegin(ParticleKind::wall); }
+    std::size_t wallEnd() const { return particles.kindEnd(ParticleKind::wall); }
+    std::size_t nFluid() const { return fluidEnd() - fluidBegin(); }
+};
+
+}  // namespace op
