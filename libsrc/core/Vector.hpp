@@ -1,6 +1,6 @@
 #pragma once
 // Fixed-size vector and tensor types used throughout the suite; Dim is 2 or 3.
-#include <Eigen/Core>
+#include <Eigen/Dense>  // Core plus LU (inverse, determinant) and Geometry (cross)
 
 namespace op {
 

@@ -1,0 +1,257 @@
+#include "fluid/DeltaSphSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "fluid/FluidRates.hpp"
+#include "fluid/RenormalisedDensityGradient.hpp"
+#include "fluid/WallBoundaryAdami.hpp"
+#include "particles/kernels/KernelSelection.hpp"
+
+namespace op {
+
+namespace {
+
+const char* diffusionName(DensityDiffusion d) {
+    switch (d) {
+        case DensityDiffusion::none: return "none";
+        case DensityDiffusion::molteniColagrossi: return "molteniColagrossi";
+        case DensityDiffusion::antuono: return "antuono";
+        case DensityDiffusion::fourtakas: return "fourtakas";
+    }
+    return "none";
+}
+
+}  // namespace
+
+template <int Dim>
+DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart)
+    : scene_(std::move(scene)),
+      numerics_(numerics),
+      cells_(scene_.parameters.supportRadius, PeriodicBox<Dim>{},
+             numerics.skinFraction * scene_.parameters.supportRadius) {
+    auto& ps = scene_.particles;
+    if (ps.count(ParticleKind::fluid) == 0) throw InputError("the case has no fluid particles (kind fluid)");
+    if (ps.count(ParticleKind::solid) + ps.count(ParticleKind::rigid) > 0)
+        throw InputError("deltaSphFluid handles fluid and wall particles; solid and rigid kinds need another solver");
+    const bool hadMass = ps.findField("mass") != nullptr;
+    bindFields();
+    const FluidParameters& par = scene_.parameters;
+
+    if (!restart) {
+        // Hydrostatic start: p = rho0 |g| (H - height) below the free surface, density from the inverse EoS.
+        if (numerics_.hydrostaticInit) {
+            const Vec<Dim> up = -scene_.gravity.normalized();
+            double H = numerics_.freeSurfaceLevel;
+            if (H == 0) {
+                H = -std::numeric_limits<double>::infinity();
+                for (std::size_t i = f_.fluidBegin; i < f_.fluidEnd; ++i) H = std::max(H, ps.position(i).dot(up));
+                H += 0.5 * par.dx;
+            }
+            const double g = scene_.gravity.norm();
+            for (std::size_t i = f_.fluidBegin; i < f_.fluidEnd; ++i) {
+                const double depth = std::max(0.0, H - ps.position(i).dot(up));
+                f_.p[i] = par.eos.backgroundPressure + par.rho0 * g * depth;
+                f_.rho[i] = par.eos.density(f_.p[i]);
+            }
+        } else {
+            for (std::size_t i = f_.fluidBegin; i < f_.fluidEnd; ++i)
+                if (f_.rho[i] == 0) f_.rho[i] = par.rho0;
+        }
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (f_.V[i] <= 0) f_.V[i] = std::pow(par.dx, Dim);
+            if (!hadMass || f_.m[i] <= 0) f_.m[i] = (ps.kind(i) == ParticleKind::fluid ? f_.rho[i] : par.rho0) * f_.V[i];
+        }
+    }
+    // The domain: given, or the particles' box widened by one support (and by its own height upwards).
+    if (numerics_.hasDomain) {
+        domainMin_ = numerics_.domainMin, domainMax_ = numerics_.domainMax;
+    } else {
+        for (int d = 0; d < Dim; ++d) {
+            domainMin_[d] = *std::min_element(f_.x[d], f_.x[d] + ps.size());
+            domainMax_[d] = *std::max_element(f_.x[d], f_.x[d] + ps.size());
+        }
+        for (int d = 0; d < Dim; ++d) {
+            const double extra = scene_.gravity[d] < 0 ? domainMax_[d] - domainMin_[d] : 0.0;
+            domainMin_[d] -= par.supportRadius + (scene_.gravity[d] > 0 ? domainMax_[d] - domainMin_[d] : 0.0);
+            domainMax_[d] += par.supportRadius + extra;
+        }
+    }
+    sortParticles();
+    if (!restart) evaluateRates();
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::bindFields() {
+    f_ = FluidFields<Dim>::bind(scene_.particles);
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::sortParticles() {
+    cells_.sortParticles(scene_.particles);
+    bindFields();
+    displacementSinceSort_ = 0;
+}
+
+template <int Dim>
+template <class Kernel>
+void DeltaSphSolver<Dim>::evaluateWith() {
+    const FluidParameters& par = scene_.parameters;
+    if (f_.wallEnd > f_.wallBegin) wallBoundaryAdami<Dim, Kernel>(f_, cells_, par, scene_.gravity);
+    if (par.diffusion == DensityDiffusion::antuono) renormalisedDensityGradient<Dim, Kernel>(f_, cells_, par, gradRho_);
+    const bool viscous = par.alpha > 0;
+    auto run = [&](auto diffusionTag) {
+        constexpr DensityDiffusion D = decltype(diffusionTag)::value;
+        if (viscous) fluidRates<Dim, Kernel, D, true>(f_, cells_, par, scene_.gravity, gradRho_);
+        else fluidRates<Dim, Kernel, D, false>(f_, cells_, par, scene_.gravity, gradRho_);
+    };
+    switch (par.diffusion) {
+        case DensityDiffusion::none: run(std::integral_constant<DensityDiffusion, DensityDiffusion::none>{}); break;
+        case DensityDiffusion::molteniColagrossi:
+            run(std::integral_constant<DensityDiffusion, DensityDiffusion::molteniColagrossi>{});
+            break;
+        case DensityDiffusion::antuono: run(std::integral_constant<DensityDiffusion, DensityDiffusion::antuono>{}); break;
+        case DensityDiffusion::fourtakas:
+            run(std::integral_constant<DensityDiffusion, DensityDiffusion::fourtakas>{});
+            break;
+    }
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::evaluateRates() {
+    const FluidParameters& par = scene_.parameters;
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = b; i < e; ++i) f_.p[i] = par.eos.pressure(f_.rho[i]);
+    withKernel<Dim>(par.kernel, [&](auto kernel) { evaluateWith<decltype(kernel)>(); });
+}
+
+template <int Dim>
+double DeltaSphSolver<Dim>::stableDeltaT(double maxCo) const {
+    const FluidParameters& par = scene_.parameters;
+    const StepStatistics s = statistics(0);
+    double dt = maxCo * par.h / (par.c0 + s.umax);
+    if (s.amax > 0) dt = std::min(dt, maxCo * std::sqrt(par.h / s.amax));
+    if (par.alpha > 0) {
+        const double nu = par.alpha * par.h * par.c0 / (2.0 * (Dim + 2));
+        dt = std::min(dt, 0.125 * par.h * par.h / nu);
+    }
+    return dt;
+}
+
+template <int Dim>
+StepStatistics DeltaSphSolver<Dim>::statistics(double dt) const {
+    const FluidParameters& par = scene_.parameters;
+    double umax2 = 0, amax2 = 0, sumU = 0;
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+#pragma omp parallel for schedule(static) reduction(max : umax2, amax2) reduction(+ : sumU)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        double u2 = 0, a2 = 0;
+        for (int d = 0; d < Dim; ++d) u2 += f_.u[d][i] * f_.u[d][i], a2 += f_.a[d][i] * f_.a[d][i];
+        umax2 = std::max(umax2, u2), amax2 = std::max(amax2, a2);
+        sumU += std::sqrt(u2);
+    }
+    StepStatistics s;
+    s.umax = std::sqrt(umax2);
+    s.amax = std::sqrt(amax2);
+    const double n = static_cast<double>(std::max<std::ptrdiff_t>(1, e - b));
+    s.courantMean = (par.c0 + sumU / n) * dt / par.h;
+    s.courantMax = (par.c0 + s.umax) * dt / par.h;
+    return s;
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::step(double dt, double time) {
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    const bool symplectic = numerics_.integrator == "symplectic";
+    // Kick (half step) and drift for the symplectic scheme; the whole explicit step for forward Euler.
+    const double kick = symplectic ? 0.5 * dt : dt;
+    double umax2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        double u2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+            const double uOld = f_.u[d][i];
+            f_.u[d][i] += kick * f_.a[d][i];
+            // Symplectic: drift with the half-step velocity. Forward Euler: with the old velocity.
+            f_.x[d][i] += dt * (symplectic ? f_.u[d][i] : uOld);
+            u2 += f_.u[d][i] * f_.u[d][i];
+        }
+        f_.rho[i] += kick * f_.drho[i];
+        umax2 = std::max(umax2, u2);
+    }
+    displacementSinceSort_ += std::sqrt(umax2) * dt;
+    if (displacementSinceSort_ > 0.5 * cells_.skin()) sortParticles();
+    evaluateRates();
+    if (symplectic) {
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = b; i < e; ++i) {
+            for (int d = 0; d < Dim; ++d) f_.u[d][i] += 0.5 * dt * f_.a[d][i];
+            f_.rho[i] += 0.5 * dt * f_.drho[i];
+        }
+    }
+    checkState(time);
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::checkState(double time) const {
+    const FluidParameters& par = scene_.parameters;
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    std::ptrdiff_t bad = std::numeric_limits<std::ptrdiff_t>::max();
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        bool ok = std::isfinite(f_.rho[i]) && std::abs(f_.rho[i] / par.rho0 - 1) < 0.5;
+        for (int d = 0; d < Dim; ++d)
+            ok = ok && std::isfinite(f_.u[d][i]) && f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d];
+        if (!ok) bad = std::min(bad, i);
+    }
+    if (bad == std::numeric_limits<std::ptrdiff_t>::max()) return;
+    const auto& ps = scene_.particles;
+    const std::size_t i = static_cast<std::size_t>(bad);
+    std::ostringstream os;
+    os.precision(6);
+    os << "the run diverged at time " << time << ": fluid particle " << ps.ids()[i] << " at (";
+    for (int d = 0; d < Dim; ++d) os << (d ? " " : "") << f_.x[d][i];
+    os << ") has density " << f_.rho[i] << " (rho0 " << par.rho0 << ") and velocity (";
+    for (int d = 0; d < Dim; ++d) os << (d ? " " : "") << f_.u[d][i];
+    os << ")";
+    bool outside = false;
+    for (int d = 0; d < Dim; ++d) outside = outside || !(f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d]);
+    if (outside) os << "; it left the domain (through a wall or too fast)";
+    else if (!std::isfinite(f_.rho[i])) os << "; the state is not a number";
+    else os << "; its density is more than 50 % away from rho0";
+    os << ". The last time folder written is intact. Try a smaller maxCo, a larger c0, or more viscosity.";
+    throw FatalError(os.str());
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
+    const FluidParameters& par = scene_.parameters;
+    const auto& ps = scene_.particles;
+    os << "Particles: fluid " << ps.count(ParticleKind::fluid) << ", wall " << ps.count(ParticleKind::wall) << "\n";
+    os << "Fluid: rho0 " << par.rho0 << ", c0 " << par.c0 << " m/s, "
+       << (par.eos.type == EquationOfState::Type::linear ? "linear" : "tait") << " equation of state\n";
+    os << "Kernel: " << par.kernel << ", dx " << par.dx << ", h " << par.h << " (h/dx " << par.h / par.dx
+       << "), support " << par.supportRadius << "\n";
+    os << "Passes:";
+    if (f_.wallEnd > f_.wallBegin)
+        os << " wallBoundary(adami, " << (par.slip == WallSlip::noSlip ? "noSlip" : "freeSlip") << ")";
+    if (par.diffusion == DensityDiffusion::antuono) os << " densityGradient(renormalised)";
+    os << " rates(continuity, momentum";
+    if (par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;
+    if (par.diffusion != DensityDiffusion::none) os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
+    os << ")\n";
+    os << "Integrator: " << numerics_.integrator << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
+    os << "Fields:";
+    for (const auto& fld : ps.fields()) os << " " << fld.name;
+    os << "\n";
+}
+
+template class DeltaSphSolver<2>;
+template class DeltaSphSolver<3>;
+
+}  // namespace op

@@ -1,0 +1,64 @@
+#pragma once
+// The delta-SPH free-surface solver: one time step is
+//   (1) wall boundary: Adami extrapolation of pressure, density and no-slip velocity onto the dummy particles,
+//   (2) renormalised density gradient (only with Antuono's diffusion),
+//   (3) continuity and momentum rates of every fluid particle,
+// composed into the chosen integrator (symplectic kick-drift-kick by default, the seed's forward Euler by name).
+// Only the passes a case needs are assembled: delta = 0 drops the diffusion and its gradient pass, alpha = 0 drops
+// the viscous term, a case without walls runs no wall pass.
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "fluid/FluidFields.hpp"
+#include "fluid/FluidSetup.hpp"
+#include "particles/neighbours/CellList.hpp"
+
+namespace op {
+
+struct StepStatistics {
+    double umax = 0, amax = 0;
+    double courantMean = 0, courantMax = 0;
+};
+
+template <int Dim>
+class DeltaSphSolver {
+public:
+    // Takes the scene (particles read from the start folder, parameters set), prepares the fields, and, at the
+    // first start (no stored rates), initialises a hydrostatic state if asked and evaluates the rates once.
+    DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart);
+
+    // The largest stable step from the acoustic (maxCo), force and viscous limits.
+    double stableDeltaT(double maxCo) const;
+    // Advances the state by dt; throws FatalError naming the particle when the run diverges.
+    void step(double dt, double time);
+    // Sorts particles by cell now (before a write, so that a restart continues with the same order).
+    void sortParticles();
+
+    StepStatistics statistics(double dt) const;
+    const FluidScene<Dim>& scene() const { return scene_; }
+    std::size_t particleCount() const { return scene_.particles.size(); }
+    // The passes and fields this case assembled, for the log.
+    void describe(std::ostream& os) const;
+
+private:
+    void bindFields();
+    void evaluateRates();
+    void checkState(double time) const;
+    template <class Kernel>
+    void evaluateWith();
+
+    FluidScene<Dim> scene_;
+    FluidNumerics numerics_;
+    FluidFields<Dim> f_;
+    CellList<Dim> cells_;
+    std::array<std::vector<double>, Dim> gradRho_;
+    double displacementSinceSort_ = 0;
+    std::array<double, 3> domainMin_{}, domainMax_{};
+};
+
+extern template class DeltaSphSolver<2>;
+extern template class DeltaSphSolver<3>;
+
+}  // namespace op

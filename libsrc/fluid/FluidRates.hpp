@@ -1,0 +1,85 @@
+#pragma once
+// The delta-SPH rates of the seed study (SPHysics extended to delta-SPH), for every fluid particle i:
+//   D rho_i/Dt = - rho_i sum_j (u_j - u_i) . grad_i W_ij V_j  +  delta h c0 D_i
+//   D u_i/Dt   = - 1/rho_i sum_j (p_i + p_j) grad_i W_ij V_j  +  g  +  alpha h c0 rho0 / rho_i sum_j pi_ij grad_i W_ij V_j
+//   pi_ij = (u_j - u_i) . r_ji / (|r_ji|^2 + eta^2),   eta = 0.1 h
+// with V_j = m_j / rho_j for fluid and the wall particle's volume for walls (Adami's dummy particles; the wall
+// velocity is the prescribed one in the continuity sum and the no-slip mirror in the viscous sum). The diffusion D_i
+// runs over fluid pairs only and is chosen at compile time, so delta = 0 or alpha = 0 costs nothing:
+//   molteniColagrossi  psi = rho_j - rho_i
+//   antuono            psi = rho_j - rho_i - 1/2 (<grad rho>^L_i + <grad rho>^L_j) . r_ji
+//   fourtakas          psi = rho_j - rho_i - rho^H_ji   (the hydrostatic part subtracted)
+//   D_i = 2 sum_j psi (r_ji . grad_i W_ij) / |r_ji|^2 V_j
+#include <cmath>
+#include <vector>
+
+#include "fluid/FluidFields.hpp"
+#include "particles/neighbours/CellList.hpp"
+
+namespace op {
+
+template <int Dim, class Kernel, DensityDiffusion Diffusion, bool Viscous>
+void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidParameters& par, const Vec<Dim>& gravity,
+                const std::array<std::vector<double>, Dim>& gradRho) {
+    const double h = par.h, eta2 = 0.01 * h * h;
+    const double viscCoeff = par.alpha * h * par.c0 * par.rho0;
+    const double diffCoeff = 2 * par.delta * h * par.c0;
+    const bool noSlip = par.slip == WallSlip::noSlip;
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.fluidBegin), e = static_cast<std::ptrdiff_t>(f.fluidEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = b; ii < e; ++ii) {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        const double rhoi = f.rho[i], pi = f.p[i];
+        Vec<Dim> ui, gi = Vec<Dim>::Zero();
+        for (int d = 0; d < Dim; ++d) ui[d] = f.u[d][i];
+        if constexpr (Diffusion == DensityDiffusion::antuono)
+            for (int d = 0; d < Dim; ++d) gi[d] = gradRho[d][i];
+        double divTerm = 0, diffusion = 0;
+        Vec<Dim> pressureTerm = Vec<Dim>::Zero(), viscousTerm = Vec<Dim>::Zero();
+
+        // Fluid neighbours.
+        cells.forEachNeighbour(i, ParticleKind::fluid, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
+            const double F = Kernel::gradFactor(std::sqrt(r2), h);
+            const double Vj = f.m[j] / f.rho[j];
+            Vec<Dim> uji;
+            for (int d = 0; d < Dim; ++d) uji[d] = f.u[d][j] - ui[d];
+            const double uDotR = uji.dot(rij);  // (u_j - u_i) . r_ij
+            divTerm += uDotR * F * Vj;          // (u_j - u_i) . grad_i W V_j
+            pressureTerm += ((pi + f.p[j]) * F * Vj) * rij;
+            if constexpr (Viscous) viscousTerm += (-uDotR / (r2 + eta2) * F * Vj) * rij;
+            if constexpr (Diffusion != DensityDiffusion::none) {
+                double psi = f.rho[j] - rhoi;
+                if constexpr (Diffusion == DensityDiffusion::antuono) {
+                    double gsum = 0;  // (g_i + g_j) . r_ji
+                    for (int d = 0; d < Dim; ++d) gsum -= (gi[d] + gradRho[d][j]) * rij[d];
+                    psi -= 0.5 * gsum;
+                } else if constexpr (Diffusion == DensityDiffusion::fourtakas) {
+                    psi -= par.eos.hydrostaticDensityDifference(-gravity.dot(rij));
+                }
+                diffusion += psi * (-F) * Vj;  // (r_ji . grad_i W) / r^2 = -F
+            }
+        });
+        // Wall neighbours: dummy particles with the extrapolated pressure.
+        cells.forEachNeighbour(i, ParticleKind::wall, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
+            const double F = Kernel::gradFactor(std::sqrt(r2), h);
+            const double Vj = f.V[j];
+            Vec<Dim> uji;
+            for (int d = 0; d < Dim; ++d) uji[d] = f.u[d][j] - ui[d];
+            divTerm += uji.dot(rij) * F * Vj;
+            pressureTerm += ((pi + f.p[j]) * F * Vj) * rij;
+            if constexpr (Viscous) {
+                if (noSlip) {
+                    double uDotR = 0;
+                    for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][j] - ui[d]) * rij[d];
+                    viscousTerm += (-uDotR / (r2 + eta2) * F * Vj) * rij;
+                }
+            }
+        });
+
+        f.drho[i] = -rhoi * divTerm + diffCoeff * diffusion;
+        const Vec<Dim> acc = gravity - pressureTerm / rhoi + (viscCoeff / rhoi) * viscousTerm;
+        for (int d = 0; d < Dim; ++d) f.a[d][i] = acc[d];
+    }
+}
+
+}  // namespace op

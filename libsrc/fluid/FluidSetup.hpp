@@ -1,0 +1,48 @@
+#pragma once
+// Reads a deltaSphFluid case's physics and numerics into a FluidScene:
+//
+// constant/g                 value (0 -9.81);                         (dimensions [0 1 -2 0 0 0 0] optional)
+// constant/fluidProperties   rho0 1000;
+//                            c0 20;                  or  soundSpeed { factor 10; referenceHeight 0.6; }  c0 = factor sqrt(|g| H)
+//                            equationOfState { type linear; }         linear | tait (gamma 7), backgroundPressure 0
+//                            initialisation  { type hydrostatic; freeSurfaceLevel 0.6; }   none | hydrostatic
+//                            domain { min (..); max (..); }           optional: particles leaving it stop the run
+// system/sphSchemes          kernel           { type renormalisedGaussian; hdx 1.33; }
+//                            densityDiffusion { type antuono; delta 0.1; }   none | molteniColagrossi | antuono | fourtakas
+//                            viscosity        { type artificial; alpha 0.02; }   none | artificial
+//                            boundary         { type adami; slip noSlip; }       noSlip | freeSlip
+//                            timeIntegration  { type symplectic; }               symplectic | forwardEuler
+//                            neighbourSearch  { skin 0.1; }    skin as a fraction of the support radius
+#include <filesystem>
+#include <array>
+#include <string>
+
+#include "core/dictionary/Dictionary.hpp"
+#include "fluid/FluidScene.hpp"
+
+namespace op {
+
+struct FluidNumerics {
+    std::string integrator = "symplectic";
+    double skinFraction = 0.1;
+    bool hydrostaticInit = false;
+    double freeSurfaceLevel = 0;  // NaN-free: 0 means "the top of the fluid"
+    bool hasDomain = false;
+    std::array<double, 3> domainMin{}, domainMax{};
+};
+
+struct FluidCaseDictionaries {
+    Dictionary g, fluidProperties, sphSchemes;
+    static FluidCaseDictionaries read(const std::filesystem::path& caseDir);
+    void checkUnused() const;
+};
+
+// Fills scene.parameters and scene.gravity from the dictionaries; dx is the particle spacing of the case
+// (constant/particles/particleInfo). Returns the numerical choices that are not per-pair parameters.
+template <int Dim>
+FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, FluidScene<Dim>& scene);
+
+// The spacing genParticles used, from constant/particles/particleInfo.
+double readParticleSpacing(const std::filesystem::path& caseDir, int& dimension);
+
+}  // namespace op
