@@ -165,36 +165,106 @@ StepStatistics DeltaSphSolver<Dim>::statistics(double dt) const {
 }
 
 template <int Dim>
+void DeltaSphSolver<Dim>::moved(double distance) {
+    displacementSinceSort_ += distance;
+    if (displacementSinceSort_ > 0.5 * cells_.skin()) sortParticles();
+}
+
+template <int Dim>
 void DeltaSphSolver<Dim>::step(double dt, double time) {
+    if (numerics_.integrator == "forwardEuler") stepForwardEuler(dt);
+    else stepSymplectic(dt);
+    checkState(time);
+}
+
+// The seed's explicit Euler: every state variable advanced with the rates of the start of the step. First order
+// and not stable for undamped modes (numerics.md 1.6); kept to reproduce the seed.
+template <int Dim>
+void DeltaSphSolver<Dim>::stepForwardEuler(double dt) {
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
-    const bool symplectic = numerics_.integrator == "symplectic";
-    // Kick (half step) and drift for the symplectic scheme; the whole explicit step for forward Euler.
-    const double kick = symplectic ? 0.5 * dt : dt;
     double umax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : umax2)
     for (std::ptrdiff_t i = b; i < e; ++i) {
         double u2 = 0;
         for (int d = 0; d < Dim; ++d) {
-            const double uOld = f_.u[d][i];
-            f_.u[d][i] += kick * f_.a[d][i];
-            // Symplectic: drift with the half-step velocity. Forward Euler: with the old velocity.
-            f_.x[d][i] += dt * (symplectic ? f_.u[d][i] : uOld);
             u2 += f_.u[d][i] * f_.u[d][i];
+            f_.x[d][i] += dt * f_.u[d][i];
+            f_.u[d][i] += dt * f_.a[d][i];
         }
-        f_.rho[i] += kick * f_.drho[i];
+        f_.rho[i] += dt * f_.drho[i];
         umax2 = std::max(umax2, u2);
     }
-    displacementSinceSort_ += std::sqrt(umax2) * dt;
-    if (displacementSinceSort_ > 0.5 * cells_.skin()) sortParticles();
+    moved(std::sqrt(umax2) * dt);
     evaluateRates();
-    if (symplectic) {
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = b; i < e; ++i) {
-            for (int d = 0; d < Dim; ++d) f_.u[d][i] += 0.5 * dt * f_.a[d][i];
-            f_.rho[i] += 0.5 * dt * f_.drho[i];
+}
+
+// Symplectic position-Verlet predictor-corrector (as DualSPHysics' Symplectic): density and positions advance
+// together, so the acoustic coupling of density and velocity is integrated consistently; two rate evaluations.
+//   predictor: rho*, x*, u* = state + dt/2 rates(n);   rates(n+1/2) at the predicted state
+//   corrector: u(n+1) = u(n) + dt a(n+1/2);  x(n+1) = x(n) + dt/2 (u(n) + u(n+1));
+//              rho(n+1) = rho(n) (2 - eps) / (2 + eps),  eps = -dt Drho(n+1/2) / rho(n+1/2)
+template <int Dim>
+void DeltaSphSolver<Dim>::stepSymplectic(double dt) {
+    const std::size_t n = f_.fluidEnd;
+    for (int d = 0; d < Dim; ++d) x0_[d].resize(n), u0_[d].resize(n);
+    rho0_.resize(n);
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    double umax2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        double u2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+            x0_[d][i] = f_.x[d][i], u0_[d][i] = f_.u[d][i];
+            f_.x[d][i] += 0.5 * dt * f_.u[d][i];
+            f_.u[d][i] += 0.5 * dt * f_.a[d][i];
+            u2 += u0_[d][i] * u0_[d][i];
         }
+        rho0_[i] = f_.rho[i];
+        f_.rho[i] += 0.5 * dt * f_.drho[i];
+        umax2 = std::max(umax2, u2);
     }
-    checkState(time);
+    // The start-of-step copies must follow the particles if the predictor's move triggers a re-sort.
+    displacementSinceSort_ += 0.5 * std::sqrt(umax2) * dt;
+    if (displacementSinceSort_ > 0.5 * cells_.skin()) sortCarrying();
+    evaluateRates();
+    umax2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        double u2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+            const double u1 = u0_[d][i] + dt * f_.a[d][i];
+            f_.x[d][i] = x0_[d][i] + 0.5 * dt * (u0_[d][i] + u1);
+            f_.u[d][i] = u1;
+            u2 += u1 * u1;
+        }
+        const double eps = -dt * f_.drho[i] / f_.rho[i];
+        f_.rho[i] = rho0_[i] * (2 - eps) / (2 + eps);
+        umax2 = std::max(umax2, u2);
+    }
+    moved(0.5 * std::sqrt(umax2) * dt);
+}
+
+// Sorts in the middle of a symplectic step: the start-of-step copies travel with their particles as fields.
+template <int Dim>
+void DeltaSphSolver<Dim>::sortCarrying() {
+    auto& ps = scene_.particles;
+    Field& x0 = ps.addField("stepStartPosition", FieldType::vector);
+    Field& u0 = ps.addField("stepStartVelocity", FieldType::vector);
+    for (int d = 0; d < Dim; ++d)
+        std::copy(x0_[d].begin(), x0_[d].end(), x0.comp[d].begin()), std::copy(u0_[d].begin(), u0_[d].end(), u0.comp[d].begin());
+    Field& r0 = ps.addField("stepStartDensity", FieldType::scalar);
+    std::copy(rho0_.begin(), rho0_.end(), r0.comp[0].begin());
+    sortParticles();
+    const Field& x1 = ps.field("stepStartPosition");
+    const Field& u1 = ps.field("stepStartVelocity");
+    const std::size_t n = f_.fluidEnd;
+    for (int d = 0; d < Dim; ++d)
+        std::copy_n(x1.comp[d].begin(), n, x0_[d].begin()), std::copy_n(u1.comp[d].begin(), n, u0_[d].begin());
+    std::copy_n(ps.field("stepStartDensity").comp[0].begin(), n, rho0_.begin());
+    ps.removeField("stepStartPosition");
+    ps.removeField("stepStartVelocity");
+    ps.removeField("stepStartDensity");
+    bindFields();
 }
 
 template <int Dim>

@@ -3,7 +3,7 @@
 //   (1) wall boundary: Adami extrapolation of pressure, density and no-slip velocity onto the dummy particles,
 //   (2) renormalised density gradient (only with Antuono's diffusion),
 //   (3) continuity and momentum rates of every fluid particle,
-// composed into the chosen integrator (symplectic kick-drift-kick by default, the seed's forward Euler by name).
+// composed into the chosen integrator (symplectic predictor-corrector by default, the seed's forward Euler by name).
 // Only the passes a case needs are assembled: delta = 0 drops the diffusion and its gradient pass, alpha = 0 drops
 // the viscous term, a case without walls runs no wall pass.
 #include <array>
@@ -46,6 +46,10 @@ private:
     void bindFields();
     void evaluateRates();
     void checkState(double time) const;
+    void stepForwardEuler(double dt);
+    void stepSymplectic(double dt);
+    void moved(double distance);
+    void sortCarrying();
     template <class Kernel>
     void evaluateWith();
 
@@ -54,6 +58,8 @@ private:
     FluidFields<Dim> f_;
     CellList<Dim> cells_;
     std::array<std::vector<double>, Dim> gradRho_;
+    std::array<std::vector<double>, Dim> x0_, u0_;  // start-of-step state of the symplectic scheme
+    std::vector<double> rho0_;
     double displacementSinceSort_ = 0;
     std::array<double, 3> domainMin_{}, domainMax_{};
 };
