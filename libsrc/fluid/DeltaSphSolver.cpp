@@ -299,6 +299,19 @@ void DeltaSphSolver<Dim>::checkState(double time) const {
 }
 
 template <int Dim>
+double DeltaSphSolver<Dim>::meanNeighbours() const {
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    double total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        std::size_t n = 0;
+        cells_.forEachNeighbour(static_cast<std::size_t>(i), [&](std::size_t, const Vec<Dim>&, double) { ++n; });
+        total += static_cast<double>(n);
+    }
+    return e > b ? total / static_cast<double>(e - b) : 0.0;
+}
+
+template <int Dim>
 void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     const FluidParameters& par = scene_.parameters;
     const auto& ps = scene_.particles;

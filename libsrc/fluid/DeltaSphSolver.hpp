@@ -39,6 +39,10 @@ public:
     StepStatistics statistics(double dt) const;
     const FluidScene<Dim>& scene() const { return scene_; }
     std::size_t particleCount() const { return scene_.particles.size(); }
+    // Mean number of neighbours (fluid and wall) of a fluid particle now; one extra pass, for throughput reports.
+    double meanNeighbours() const;
+    // Rate evaluations per time step of the integrator (pair interactions per step = this x neighbours x fluid).
+    int evaluationsPerStep() const { return numerics_.integrator == "symplectic" ? 2 : 1; }
     // The passes and fields this case assembled, for the log.
     void describe(std::ostream& os) const;
 

@@ -58,7 +58,11 @@ int solve(const op::CommandLine& cmd, double dx) {
         }
         monitor.endStep(time.value(), solver.particleCount(), time.elapsedCpuTime(), time.elapsedClockTime());
     }
-    std::cout << "Steps: " << monitor.steps() << ", particle-steps/s: " << monitor.particleStepsPerSecond() << "\n";
+    const double neighbours = solver.meanNeighbours();
+    const double fluidShare = static_cast<double>(solver.scene().nFluid()) / static_cast<double>(solver.particleCount());
+    std::cout << "Steps: " << monitor.steps() << ", particle-steps/s: " << monitor.particleStepsPerSecond()
+              << ", mean neighbours of a fluid particle: " << neighbours << ", pair interactions/s: "
+              << monitor.particleStepsPerSecond() * fluidShare * neighbours * solver.evaluationsPerStep() << "\n";
     monitor.end();
     return 0;
 }

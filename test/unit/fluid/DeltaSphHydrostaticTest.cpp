@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "fluid/DeltaSphSolver.hpp"
+#include "fluid/functionObjects/Energies.hpp"
 #include "particles/generation/ParticleGenerator.hpp"
+#include <limits>
 
 namespace {
 
@@ -56,4 +58,60 @@ TEST_CASE("still water is an equilibrium of the discrete equations", "[deltaSph]
         CHECK(aInterior < 0.05 * 9.81);
         CHECK(drhoMax < 1e-6 * 1000 * 1000);
     }
+}
+
+namespace {
+
+// Mechanical energy of the fluid: kinetic, potential and the elastic energy of its compression.
+double totalEnergy(const op::FluidScene<2>& s) {
+    const auto& ps = s.particles;
+    const auto& u = ps.field("velocity");
+    const auto& m = ps.field("mass");
+    const auto& rho = ps.field("density");
+    double e = 0;
+    for (std::size_t i = s.fluidBegin(); i < s.fluidEnd(); ++i)
+        e += m(i) * (0.5 * (u(i, 0) * u(i, 0) + u(i, 1) * u(i, 1)) - s.gravity.dot(ps.position(i)) +
+                     op::compressibleEnergyPerMass(s.parameters.eos, rho(i)));
+    return e;
+}
+
+// Runs the undamped (alpha = 0, delta = 0) collapse of a column released from uniform density, whose acoustic
+// modes nothing damps; returns the largest energy change over the run, relative to the column's potential energy
+// above the floor, or infinity when the run diverged.
+double energyDrift(const std::string& integrator, int steps, double courant = 0.2) {
+    auto scene = tank(0.05, op::DensityDiffusion::none, "wendlandC2", 1.3);
+    scene.parameters.alpha = 0;
+    scene.parameters.delta = 0;
+    scene.parameters.supportRadius = 2 * scene.parameters.h;
+    op::FluidNumerics num;
+    num.integrator = integrator;
+    op::DeltaSphSolver<2> solver(std::move(scene), num, false);
+    const double e0 = totalEnergy(solver.scene());
+    const double scale = 1000 * 9.81 * 0.5 * 0.5 * 1.0 / 2;  // rho g H^2 L / 2
+    double worst = 0;
+    try {
+        for (int k = 0; k < steps; ++k) {
+            solver.step(courant * solver.scene().parameters.h / solver.scene().parameters.c0, 0);
+            worst = std::max(worst, std::abs(totalEnergy(solver.scene()) - e0) / scale);
+        }
+    } catch (const op::FatalError&) {
+        return std::numeric_limits<double>::infinity();
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("the symplectic default integrates an undamped flow stably; the seed's forward Euler diverges",
+          "[deltaSph]") {
+    const double symplectic = energyDrift("symplectic", 3000);
+    const double euler = energyDrift("forwardEuler", 3000);
+    const double half = energyDrift("symplectic", 6000, 0.1);
+    INFO("half step: " << half);
+    INFO("largest energy change / (rho g H^2 L / 2): symplectic " << symplectic << ", forward Euler " << euler);
+    // Bounded, and the same at half the step: what changes is the walls' (non-conservative) exchange, not the
+    // time integration. Forward Euler amplifies the undamped acoustic modes until the run diverges.
+    CHECK(symplectic < 0.05);
+    CHECK(std::abs(half - symplectic) < 0.1 * symplectic);
+    CHECK(euler > 5 * symplectic);
 }
