@@ -125,8 +125,14 @@ template <int Dim>
 void DeltaSphSolver<Dim>::evaluateRates() {
     const FluidParameters& par = scene_.parameters;
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    volume_.resize(scene_.particles.size());
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = b; i < e; ++i) f_.p[i] = par.eos.pressure(f_.rho[i]);
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        f_.p[i] = par.eos.pressure(f_.rho[i]);
+        volume_[i] = f_.m[i] / f_.rho[i];
+    }
+    std::copy(f_.V + f_.wallBegin, f_.V + f_.wallEnd, volume_.begin() + static_cast<std::ptrdiff_t>(f_.wallBegin));
+    f_.Vc = volume_.data();
     withKernel<Dim>(par.kernel, [&](auto kernel) { evaluateWith<decltype(kernel)>(); });
 }
 

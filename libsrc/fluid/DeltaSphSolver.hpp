@@ -64,6 +64,7 @@ private:
     std::array<std::vector<double>, Dim> gradRho_;
     std::array<std::vector<double>, Dim> x0_, u0_;  // start-of-step state of the symplectic scheme
     std::vector<double> rho0_;
+    std::vector<double> volume_;  // current particle volumes, refreshed at every rate evaluation
     double displacementSinceSort_ = 0;
     std::array<double, 3> domainMin_{}, domainMax_{};
 };

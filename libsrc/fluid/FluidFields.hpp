@@ -16,6 +16,7 @@ struct FluidFields {
     double* m = nullptr;
     double* V = nullptr;  // the particle's initial volume (walls keep it)
     double* drho = nullptr;
+    const double* Vc = nullptr;  // current volume: m / rho for fluid, the fixed volume for walls (scratch, per step)
 
     // Adds the fields a fluid run needs (zero-filled if absent) and binds to them.
     static FluidFields bind(ParticleSet<Dim>& ps) {

@@ -25,6 +25,9 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
     const double viscCoeff = par.alpha * h * par.c0 * par.rho0;
     const double diffCoeff = 2 * par.delta * h * par.c0;
     const bool noSlip = par.slip == WallSlip::noSlip;
+    // rho^H_ji = rho0 g . r_ji / c0^2 (Fourtakas): the first-order form is exact for the linear equation of state
+    // and within (g dx / c0^2)^2 ~ 1e-10 of Tait's, without a pow per pair.
+    const double hydrostaticFactor = -par.rho0 / (par.c0 * par.c0);
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.fluidBegin), e = static_cast<std::ptrdiff_t>(f.fluidEnd);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = b; ii < e; ++ii) {
@@ -40,7 +43,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
         // Fluid neighbours.
         cells.forEachNeighbour(i, ParticleKind::fluid, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
             const double F = Kernel::gradFactor(std::sqrt(r2), h);
-            const double Vj = f.m[j] / f.rho[j];
+            const double Vj = f.Vc[j];
             Vec<Dim> uji;
             for (int d = 0; d < Dim; ++d) uji[d] = f.u[d][j] - ui[d];
             const double uDotR = uji.dot(rij);  // (u_j - u_i) . r_ij
@@ -54,7 +57,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                     for (int d = 0; d < Dim; ++d) gsum -= (gi[d] + gradRho[d][j]) * rij[d];
                     psi -= 0.5 * gsum;
                 } else if constexpr (Diffusion == DensityDiffusion::fourtakas) {
-                    psi -= par.eos.hydrostaticDensityDifference(-gravity.dot(rij));
+                    psi -= hydrostaticFactor * gravity.dot(rij);
                 }
                 diffusion += psi * (-F) * Vj;  // (r_ji . grad_i W) / r^2 = -F
             }
@@ -62,7 +65,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
         // Wall neighbours: dummy particles with the extrapolated pressure.
         cells.forEachNeighbour(i, ParticleKind::wall, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
             const double F = Kernel::gradFactor(std::sqrt(r2), h);
-            const double Vj = f.V[j];
+            const double Vj = f.Vc[j];
             Vec<Dim> uji;
             for (int d = 0; d < Dim; ++d) uji[d] = f.u[d][j] - ui[d];
             divTerm += uji.dot(rij) * F * Vj;

@@ -25,7 +25,7 @@ void renormalisedDensityGradient(const FluidFields<Dim>& f, const CellList<Dim>&
         const double rhoi = f.rho[i];
         cells.forEachNeighbour(static_cast<std::size_t>(i), ParticleKind::fluid,
                                [&](std::size_t j, const Vec<Dim>& rij, double r2) {
-                                   const double Vj = f.m[j] / f.rho[j];
+                                   const double Vj = f.Vc[j];
                                    const Vec<Dim> gradW = (Kernel::gradFactor(std::sqrt(r2), h) * Vj) * rij;
                                    Linv.noalias() -= rij * gradW.transpose();  // r_ji (x) grad_i W V_j
                                    g += (f.rho[j] - rhoi) * gradW;
