@@ -29,7 +29,8 @@ const char* diffusionName(DensityDiffusion d) {
 }  // namespace
 
 template <int Dim>
-DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart)
+DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart,
+                                    double startTime, WallMotion<Dim> motion)
     : scene_(std::move(scene)),
       numerics_(numerics),
       cells_(scene_.parameters.supportRadius, PeriodicBox<Dim>{},
@@ -81,6 +82,8 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
             domainMax_[d] += par.supportRadius + extra;
         }
     }
+    motion_ = std::move(motion);
+    if (!restart) motion_.apply(f_, scene_.particles, startTime);
     sortParticles();
     if (!restart) evaluateRates();
 }
@@ -178,15 +181,15 @@ void DeltaSphSolver<Dim>::moved(double distance) {
 
 template <int Dim>
 void DeltaSphSolver<Dim>::step(double dt, double time) {
-    if (numerics_.integrator == "forwardEuler") stepForwardEuler(dt);
-    else stepSymplectic(dt);
+    if (numerics_.integrator == "forwardEuler") stepForwardEuler(dt, time);
+    else stepSymplectic(dt, time);
     checkState(time);
 }
 
 // The seed's explicit Euler: every state variable advanced with the rates of the start of the step. First order
 // and not stable for undamped modes (numerics.md 1.6); kept to reproduce the seed.
 template <int Dim>
-void DeltaSphSolver<Dim>::stepForwardEuler(double dt) {
+void DeltaSphSolver<Dim>::stepForwardEuler(double dt, double time) {
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
     double umax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : umax2)
@@ -200,7 +203,8 @@ void DeltaSphSolver<Dim>::stepForwardEuler(double dt) {
         f_.rho[i] += dt * f_.drho[i];
         umax2 = std::max(umax2, u2);
     }
-    moved(std::sqrt(umax2) * dt);
+    motion_.apply(f_, scene_.particles, time);
+    moved(std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
     evaluateRates();
 }
 
@@ -210,7 +214,7 @@ void DeltaSphSolver<Dim>::stepForwardEuler(double dt) {
 //   corrector: u(n+1) = u(n) + dt a(n+1/2);  x(n+1) = x(n) + dt/2 (u(n) + u(n+1));
 //              rho(n+1) = rho(n) (2 - eps) / (2 + eps),  eps = -dt Drho(n+1/2) / rho(n+1/2)
 template <int Dim>
-void DeltaSphSolver<Dim>::stepSymplectic(double dt) {
+void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     const std::size_t n = f_.fluidEnd;
     for (int d = 0; d < Dim; ++d) x0_[d].resize(n), u0_[d].resize(n);
     rho0_.resize(n);
@@ -230,7 +234,8 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt) {
         umax2 = std::max(umax2, u2);
     }
     // The start-of-step copies must follow the particles if the predictor's move triggers a re-sort.
-    displacementSinceSort_ += 0.5 * std::sqrt(umax2) * dt;
+    motion_.apply(f_, scene_.particles, time - 0.5 * dt);
+    displacementSinceSort_ += 0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt;
     if (displacementSinceSort_ > 0.5 * cells_.skin()) sortCarrying();
     evaluateRates();
     umax2 = 0;
@@ -247,7 +252,8 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt) {
         f_.rho[i] = rho0_[i] * (2 - eps) / (2 + eps);
         umax2 = std::max(umax2, u2);
     }
-    moved(0.5 * std::sqrt(umax2) * dt);
+    motion_.apply(f_, scene_.particles, time);
+    moved(0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
 }
 
 // Sorts in the middle of a symplectic step: the start-of-step copies travel with their particles as fields.
@@ -334,6 +340,7 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     if (par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;
     if (par.diffusion != DensityDiffusion::none) os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
     os << ")\n";
+    for (const auto& m : motion_.describe()) os << "Moving walls: " << m << "\n";
     os << "Integrator: " << numerics_.integrator << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
     os << "Fields:";
     for (const auto& fld : ps.fields()) os << " " << fld.name;

@@ -13,6 +13,7 @@
 
 #include "fluid/FluidFields.hpp"
 #include "fluid/FluidSetup.hpp"
+#include "fluid/WallMotion.hpp"
 #include "particles/neighbours/CellList.hpp"
 
 namespace op {
@@ -27,7 +28,8 @@ class DeltaSphSolver {
 public:
     // Takes the scene (particles read from the start folder, parameters set), prepares the fields, and, at the
     // first start (no stored rates), initialises a hydrostatic state if asked and evaluates the rates once.
-    DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart);
+    DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart, double startTime = 0,
+                   WallMotion<Dim> motion = {});
 
     // The largest stable step from the acoustic (maxCo), force and viscous limits.
     double stableDeltaT(double maxCo) const;
@@ -50,8 +52,8 @@ private:
     void bindFields();
     void evaluateRates();
     void checkState(double time) const;
-    void stepForwardEuler(double dt);
-    void stepSymplectic(double dt);
+    void stepForwardEuler(double dt, double time);
+    void stepSymplectic(double dt, double time);
     void moved(double distance);
     void sortCarrying();
     template <class Kernel>
@@ -64,7 +66,8 @@ private:
     std::array<std::vector<double>, Dim> gradRho_;
     std::array<std::vector<double>, Dim> x0_, u0_;  // start-of-step state of the symplectic scheme
     std::vector<double> rho0_;
-    std::vector<double> volume_;  // current particle volumes, refreshed at every rate evaluation
+    std::vector<double> volume_;
+    WallMotion<Dim> motion_;  // current particle volumes, refreshed at every rate evaluation
     double displacementSinceSort_ = 0;
     std::array<double, 3> domainMin_{}, domainMax_{};
 };

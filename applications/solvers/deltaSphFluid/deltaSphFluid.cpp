@@ -27,7 +27,8 @@ int solve(const op::CommandLine& cmd, double dx) {
     const bool restart = std::filesystem::exists(cmd.caseDir() / time.startTimeName() / "uniform" / "time");
     std::cout << "Reading the particles of time " << time.startTimeName() << "\n";
     scene.particles = op::readCaseState<Dim>(cmd.caseDir(), time.startTimeName());
-    op::DeltaSphSolver<Dim> solver(std::move(scene), numerics, restart);
+    op::WallMotion<Dim> motion(cmd.caseDir(), scene.particles);
+    op::DeltaSphSolver<Dim> solver(std::move(scene), numerics, restart, time.value(), std::move(motion));
     solver.describe(std::cout);
 
     op::FunctionObjectList<op::FluidScene<Dim>> functions(time, cmd.functionObjects());

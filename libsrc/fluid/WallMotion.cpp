@@ -1,0 +1,208 @@
+#include "fluid/WallMotion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "particles/generation/ParticleGenerator.hpp"
+
+namespace op {
+
+namespace {
+
+// 0.5 (1 - cos(pi t / T)) and its first two time derivatives; 1, 0, 0 after the ramp.
+struct Ramp {
+    double r = 1, dr = 0, ddr = 0;
+    Ramp(double t, double T) {
+        if (T <= 0 || t >= T) return;
+        const double w = M_PI / T;
+        r = 0.5 * (1 - std::cos(w * t));
+        dr = 0.5 * w * std::sin(w * t);
+        ddr = 0.5 * w * w * std::cos(w * t);
+    }
+};
+
+template <int Dim>
+Vec<Dim> readVector(const Dictionary& d, const std::string& key) {
+    if constexpr (Dim == 2) return d.get<Vec2>(key);
+    else return d.get<Vec3>(key);
+}
+
+// x = x0 + ramp(t) A sin(omega t + phase)
+template <int Dim>
+class Sinusoidal : public MotionLaw<Dim> {
+public:
+    explicit Sinusoidal(const Dictionary& d)
+        : A_(readVector<Dim>(d, "amplitude")),
+          omega_(2 * M_PI / d.get<double>("period", greaterThan(0))),
+          phase_(d.getOrDefault<double>("phase", 0.0)),
+          ramp_(d.getOrDefault<double>("rampTime", 0.0, atLeast(0))) {}
+    void evaluate(double t, const Vec<Dim>& x0, Vec<Dim>& x, Vec<Dim>& u, Vec<Dim>& a) const override {
+        const Ramp r(t, ramp_);
+        const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
+        x = x0 + (r.r * s) * A_;
+        u = (r.dr * s + r.r * omega_ * c) * A_;
+        a = (r.ddr * s + 2 * r.dr * omega_ * c - r.r * omega_ * omega_ * s) * A_;
+    }
+    double maxSpeed(const Vec<Dim>&) const override { return A_.norm() * (omega_ + (ramp_ > 0 ? M_PI / ramp_ : 0.0)); }
+
+private:
+    Vec<Dim> A_;
+    double omega_, phase_, ramp_;
+};
+
+// A flap hinged at `hinge`, angle(t) = ramp(t) angle sin(omega t + phase) (2D, counter-clockwise positive).
+class Flap : public MotionLaw<2> {
+public:
+    explicit Flap(const Dictionary& d)
+        : hinge_(d.get<Vec2>("hinge")),
+          angle_(d.get<double>("angle") * M_PI / 180),
+          omega_(2 * M_PI / d.get<double>("period", greaterThan(0))),
+          phase_(d.getOrDefault<double>("phase", 0.0)),
+          ramp_(d.getOrDefault<double>("rampTime", 0.0, atLeast(0))) {}
+    void evaluate(double t, const Vec2& x0, Vec2& x, Vec2& u, Vec2& a) const override {
+        const Ramp r(t, ramp_);
+        const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
+        const double th = r.r * angle_ * s;
+        const double w = (r.dr * s + r.r * omega_ * c) * angle_;
+        const double al = (r.ddr * s + 2 * r.dr * omega_ * c - r.r * omega_ * omega_ * s) * angle_;
+        const Vec2 d0 = x0 - hinge_;
+        const Vec2 rr(std::cos(th) * d0.x() - std::sin(th) * d0.y(), std::sin(th) * d0.x() + std::cos(th) * d0.y());
+        x = hinge_ + rr;
+        const Vec2 perp(-rr.y(), rr.x());
+        u = w * perp;
+        a = al * perp - w * w * rr;
+    }
+    double maxSpeed(const Vec2& p) const override {
+        return std::abs(angle_) * (omega_ + (ramp_ > 0 ? M_PI / ramp_ : 0.0)) * (p - hinge_).norm();
+    }
+
+private:
+    Vec2 hinge_;
+    double angle_, omega_, phase_, ramp_;
+};
+
+// Displacement from a time table (t dx dy [dz] per line), interpolated linearly; the velocity is the slope of the
+// current interval and the acceleration zero within it.
+template <int Dim>
+class Table : public MotionLaw<Dim> {
+public:
+    Table(const Dictionary& d, const std::filesystem::path& caseDir) {
+        std::filesystem::path file = d.get<std::string>("file");
+        if (file.is_relative()) file = caseDir / file;
+        std::ifstream in(file);
+        if (!in) d.failAt("file", "cannot open the motion table " + file.string());
+        std::string line;
+        int lineNo = 0;
+        while (std::getline(in, line)) {
+            ++lineNo;
+            for (char& ch : line)
+                if (ch == ',' || ch == '\t') ch = ' ';
+            std::istringstream is(line);
+            double v[Dim + 1];
+            int n = 0;
+            while (n <= Dim && is >> v[n]) ++n;
+            if (n == 0 || line.find('#') == 0) continue;
+            if (n != Dim + 1)
+                throw InputError(file.string() + ":" + std::to_string(lineNo) + ": expected t and " + std::to_string(Dim) +
+                                 " displacement components");
+            if (!t_.empty() && v[0] <= t_.back())
+                throw InputError(file.string() + ":" + std::to_string(lineNo) + ": times must increase");
+            t_.push_back(v[0]);
+            Vec<Dim> disp;
+            for (int k = 0; k < Dim; ++k) disp[k] = v[k + 1];
+            d_.push_back(disp);
+        }
+        if (t_.size() < 2) d.failAt("file", "the motion table needs at least two rows");
+    }
+    void evaluate(double t, const Vec<Dim>& x0, Vec<Dim>& x, Vec<Dim>& u, Vec<Dim>& a) const override {
+        a.setZero();
+        if (t <= t_.front() || t >= t_.back()) {
+            x = x0 + (t <= t_.front() ? d_.front() : d_.back());
+            u.setZero();
+            return;
+        }
+        const std::size_t k = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+        const double w = (t - t_[k]) / (t_[k + 1] - t_[k]);
+        x = x0 + (1 - w) * d_[k] + w * d_[k + 1];
+        u = (d_[k + 1] - d_[k]) / (t_[k + 1] - t_[k]);
+    }
+    double maxSpeed(const Vec<Dim>&) const override {
+        double v = 0;
+        for (std::size_t k = 0; k + 1 < t_.size(); ++k) v = std::max(v, (d_[k + 1] - d_[k]).norm() / (t_[k + 1] - t_[k]));
+        return v;
+    }
+
+private:
+    std::vector<double> t_;
+    std::vector<Vec<Dim>> d_;
+};
+
+}  // namespace
+
+template <int Dim>
+WallMotion<Dim>::WallMotion(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles) {
+    const auto file = caseDir / "constant" / "wallMotion";
+    if (!std::filesystem::is_regular_file(file)) return;
+    const Dictionary dict = Dictionary::fromFile(file);
+    const Dictionary info = Dictionary::fromFile(caseDir / "constant" / "particles" / "particleInfo");
+    const Dictionary& regions = info.subDict("regions");
+    std::vector<std::string> regionNames = regions.keys();
+    lawOfRegion_.assign(regionNames.size(), -1);
+    for (const auto& e : dict.entries()) {
+        if (!e.isDict()) dict.failAt(e.keyword(), "each moving region is a dictionary { region ...; type ...; }");
+        dict.markUsed(e.keyword());
+        const Dictionary& d = e.dict();
+        const std::string region = d.getChoice("region", regionNames);
+        const Dictionary& r = regions.subDict(region);
+        if (r.get<std::string>("kind") != "wall") d.failAt("region", "region '" + region + "' is not a wall region");
+        const int index = r.get<int>("index");
+        if (index < 0 || index >= static_cast<int>(lawOfRegion_.size())) d.failAt("region", "bad region index");
+        std::vector<std::string> types{"sinusoidal", "table"};
+        if constexpr (Dim == 2) types.push_back("flap");
+        const std::string type = d.getChoice("type", types);
+        if (type == "sinusoidal") laws_.push_back(std::make_unique<Sinusoidal<Dim>>(d));
+        else if (type == "table") laws_.push_back(std::make_unique<Table<Dim>>(d, caseDir));
+        else if constexpr (Dim == 2) laws_.push_back(std::make_unique<Flap>(d));
+        d.checkUnused();
+        lawOfRegion_[index] = static_cast<int>(laws_.size()) - 1;
+        names_.push_back(e.keyword() + " (" + type + ", region " + region + ")");
+    }
+    // The start positions the laws move from travel with the particles as a field (exact restarts).
+    if (!particles.findField("initialPosition")) {
+        Field& x0 = particles.addField("initialPosition", FieldType::vector);
+        for (int k = 0; k < Dim; ++k) x0.comp[k] = particles.positions().comp[k];
+    }
+    const Field& x0 = particles.field("initialPosition");
+    const IntField& reg = particles.intField("region");
+    for (std::size_t i = particles.kindBegin(ParticleKind::wall); i < particles.kindEnd(ParticleKind::wall); ++i) {
+        const int law = lawOfRegion_[static_cast<std::size_t>(reg.values[i])];
+        if (law < 0) continue;
+        Vec<Dim> p;
+        for (int k = 0; k < Dim; ++k) p[k] = x0.comp[k][i];
+        maxSpeed_ = std::max(maxSpeed_, laws_[static_cast<std::size_t>(law)]->maxSpeed(p));
+    }
+}
+
+template <int Dim>
+void WallMotion<Dim>::apply(FluidFields<Dim>& f, const ParticleSet<Dim>& particles, double t) const {
+    if (laws_.empty()) return;
+    const Field& x0f = particles.field("initialPosition");
+    const IntField& reg = particles.intField("region");
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.wallBegin), e = static_cast<std::ptrdiff_t>(f.wallEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t w = b; w < e; ++w) {
+        const int law = lawOfRegion_[static_cast<std::size_t>(reg.values[w])];
+        if (law < 0) continue;
+        Vec<Dim> x0, x, u, a;
+        for (int k = 0; k < Dim; ++k) x0[k] = x0f.comp[k][w];
+        laws_[static_cast<std::size_t>(law)]->evaluate(t, x0, x, u, a);
+        for (int k = 0; k < Dim; ++k) f.x[k][w] = x[k], f.u[k][w] = u[k], f.a[k][w] = a[k];
+    }
+}
+
+template class WallMotion<2>;
+template class WallMotion<3>;
+
+}  // namespace op

@@ -1,0 +1,55 @@
+#pragma once
+// Prescribed motion of wall regions (wave-makers, moving boxes), from constant/wallMotion:
+//
+//   piston  { region paddle; type sinusoidal; amplitude (0.05 0); period 1.2; phase 0; rampTime 2.4; }
+//   flap    { region flap;   type flap; hinge (0 0); angle 5; period 1.2; rampTime 2.4; }        // degrees, 2D
+//   pushed  { region plate;  type table; file "constant/plateMotion.csv"; }                     // t dx dy [dz]
+//
+// The position of a moving wall particle is its initial position moved by the law; its velocity and acceleration
+// are the law's derivatives, so Adami's (g - a_w) term and the no-slip condition see the true wall motion. A smooth
+// ramp 0.5 (1 - cos(pi t / rampTime)) starts the motion without a jolt.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/dictionary/Dictionary.hpp"
+#include "fluid/FluidFields.hpp"
+
+namespace op {
+
+// Displacement, velocity and acceleration of a point that started at x0, at time t.
+template <int Dim>
+class MotionLaw {
+public:
+    virtual ~MotionLaw() = default;
+    virtual void evaluate(double t, const Vec<Dim>& x0, Vec<Dim>& x, Vec<Dim>& u, Vec<Dim>& a) const = 0;
+    // An upper bound of the speed of any moved point over the run (for the neighbour-list skin).
+    virtual double maxSpeed(const Vec<Dim>& farthestPoint) const = 0;
+};
+
+template <int Dim>
+class WallMotion {
+public:
+    WallMotion() = default;
+    // Reads constant/wallMotion if it exists; region names resolve through constant/particles/particleInfo.
+    WallMotion(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles);
+
+    bool empty() const { return laws_.empty(); }
+    // Moves every wall particle of a moving region to its place at time t, with its velocity and acceleration.
+    void apply(FluidFields<Dim>& f, const ParticleSet<Dim>& particles, double t) const;
+    // The fastest wall point, for the neighbour-list skin.
+    double maxSpeed() const { return maxSpeed_; }
+    std::vector<std::string> describe() const { return names_; }
+
+private:
+    std::vector<std::unique_ptr<MotionLaw<Dim>>> laws_;
+    std::vector<int> lawOfRegion_;  // region index -> law index, -1 for fixed regions
+    std::vector<std::string> names_;
+    double maxSpeed_ = 0;
+};
+
+extern template class WallMotion<2>;
+extern template class WallMotion<3>;
+
+}  // namespace op

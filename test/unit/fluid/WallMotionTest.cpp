@@ -1,0 +1,98 @@
+// Prescribed wall motion: positions follow the law; velocities and accelerations are its time derivatives.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+
+#include "fluid/WallMotion.hpp"
+#include "particles/generation/ParticleGenerator.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path caseWithMotion(const std::string& name, const std::string& motion) {
+    const fs::path dir = fs::temp_directory_path() / ("opWallMotion_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "constant" / "particles");
+    std::ofstream(dir / "constant" / "wallMotion") << motion;
+    std::ofstream(dir / "constant" / "table.csv") << "# t dx dy\n0 0 0\n1 0.1 0\n2 0.1 0.2\n";
+    return dir;
+}
+
+op::GeneratedParticles<2> particles(const fs::path& dir) {
+    auto g = op::generateParticles<2>(
+        op::Dictionary::fromString("dimension 2; spacing 0.1; wallLayers 1; regions { tank { type tank; kind wall; "
+                                   "min (0 0); max (1 1); } paddle { type box; kind wall; min (0.2 0.2); max (0.3 0.8); }"
+                                   " water { type box; kind fluid; min (0.4 0); max (1 0.5); } }",
+                                   "genParticlesDict"),
+        ".");
+    std::ofstream(dir / "constant" / "particles" / "particleInfo") << op::particleInfoDictionary(g);
+    return g;
+}
+
+// Moves the walls to time t and returns (x, u, a) of the first paddle particle.
+struct State {
+    op::Vec2 x, u, a;
+};
+State at(const op::WallMotion<2>& m, op::ParticleSet<2>& ps, double t) {
+    auto f = op::FluidFields<2>::bind(ps);
+    m.apply(f, ps, t);
+    const auto& reg = ps.intField("region");
+    for (std::size_t i = f.wallBegin; i < f.wallEnd; ++i)
+        if (reg.values[i] == 1) return {ps.position(i), op::Vec2(f.u[0][i], f.u[1][i]), op::Vec2(f.a[0][i], f.a[1][i])};
+    return {};
+}
+
+void checkDerivatives(const op::WallMotion<2>& m, op::ParticleSet<2>& ps, double t) {
+    const double e = 1e-5;
+    const State s = at(m, ps, t), p = at(m, ps, t + e), n = at(m, ps, t - e);
+    CHECK((s.u - (p.x - n.x) / (2 * e)).norm() < 1e-6);
+    CHECK((s.a - (p.u - n.u) / (2 * e)).norm() < 1e-5);
+}
+
+}  // namespace
+
+TEST_CASE("a sinusoidal piston and a flap move their region only, with consistent derivatives", "[wallMotion]") {
+    for (const std::string motion : {"piston { region paddle; type sinusoidal; amplitude (0.05 0); period 1.2; rampTime 1; }",
+                                     "flap { region paddle; type flap; hinge (0.25 0); angle 10; period 2; rampTime 1; }"}) {
+        const auto dir = caseWithMotion("sin", motion);
+        auto g = particles(dir);
+        op::WallMotion<2> m(dir, g.particles);
+        REQUIRE_FALSE(m.empty());
+        const State s0 = at(m, g.particles, 0.0);
+        for (double t : {0.3, 0.9, 1.7, 2.4}) checkDerivatives(m, g.particles, t);
+        // Fixed regions stay where they were.
+        const auto& x0 = g.particles.field("initialPosition");
+        const auto& reg = g.particles.intField("region");
+        at(m, g.particles, 0.77);
+        for (std::size_t i = 0; i < g.particles.size(); ++i)
+            if (reg.values[i] != 1) CHECK(g.particles.x(0)[i] == x0(i, 0));
+        CHECK(s0.u.norm() == Approx(0).margin(1e-12));  // the ramp starts from rest
+    }
+}
+
+TEST_CASE("a motion table is interpolated linearly", "[wallMotion]") {
+    const auto dir = caseWithMotion("table", "pushed { region paddle; type table; file \"constant/table.csv\"; }");
+    auto g = particles(dir);
+    op::WallMotion<2> m(dir, g.particles);
+    const State a = at(m, g.particles, 0.0), b = at(m, g.particles, 1.5);
+    CHECK((b.x - a.x - op::Vec2(0.1, 0.1)).norm() < 1e-12);
+    CHECK((b.u - op::Vec2(0, 0.2)).norm() < 1e-12);
+}
+
+TEST_CASE("wall motion errors name the file and the key", "[wallMotion]") {
+    auto fails = [](const std::string& motion) {
+        const auto dir = caseWithMotion("bad", motion);
+        auto g = particles(dir);
+        try {
+            op::WallMotion<2> m(dir, g.particles);
+        } catch (const op::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CHECK_THAT(fails("p { region padle; type sinusoidal; amplitude (1 0); period 1; }"),
+               Catch::Contains("wallMotion") && Catch::Contains("paddle"));
+    CHECK_THAT(fails("p { region water; type sinusoidal; amplitude (1 0); period 1; }"), Catch::Contains("not a wall"));
+    CHECK_THAT(fails("p { region paddle; type sinusoidal; amplitude (1 0); perod 1; }"), Catch::Contains("period"));
+}
