@@ -183,6 +183,7 @@ template <int Dim>
 void DeltaSphSolver<Dim>::step(double dt, double time) {
     if (numerics_.integrator == "forwardEuler") stepForwardEuler(dt, time);
     else stepSymplectic(dt, time);
+    if (numerics_.shifting.enabled) shift(dt);
     checkState(time);
 }
 
@@ -254,6 +255,21 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     }
     motion_.apply(f_, scene_.particles, time);
     moved(0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
+}
+
+// delta+-SPH particle shifting, once per step after the integrator.
+template <int Dim>
+void DeltaSphSolver<Dim>::shift(double dt) {
+    const double umax = statistics(0).umax;
+    double largest = 0;
+    withKernel<Dim>(scene_.parameters.kernel, [&](auto kernel) {
+        largest = particleShifts<Dim, decltype(kernel)>(f_, cells_, scene_.parameters, numerics_.shifting, dt, umax, shift_);
+    });
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = b; i < e; ++i)
+        for (int d = 0; d < Dim; ++d) f_.x[d][i] += shift_[d][i];
+    moved(largest);
 }
 
 // Sorts in the middle of a symplectic step: the start-of-step copies travel with their particles as fields.
@@ -341,6 +357,9 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     if (par.diffusion != DensityDiffusion::none) os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
     os << ")\n";
     for (const auto& m : motion_.describe()) os << "Moving walls: " << m << "\n";
+    if (numerics_.shifting.enabled)
+        os << "Shifting: deltaPlus (R " << numerics_.shifting.R << ", n " << numerics_.shifting.n
+           << ", free-surface detection by the renormalisation matrix)\n";
     os << "Integrator: " << numerics_.integrator << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
     os << "Fields:";
     for (const auto& fld : ps.fields()) os << " " << fld.name;

@@ -56,6 +56,7 @@ private:
     void stepSymplectic(double dt, double time);
     void moved(double distance);
     void sortCarrying();
+    void shift(double dt);
     template <class Kernel>
     void evaluateWith();
 
@@ -66,6 +67,7 @@ private:
     std::array<std::vector<double>, Dim> gradRho_;
     std::array<std::vector<double>, Dim> x0_, u0_;  // start-of-step state of the symplectic scheme
     std::vector<double> rho0_;
+    std::array<std::vector<double>, Dim> shift_;
     std::vector<double> volume_;
     WallMotion<Dim> motion_;  // current particle volumes, refreshed at every rate evaluation
     double displacementSinceSort_ = 0;

@@ -116,6 +116,12 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     num.integrator = sc.subDict("timeIntegration").getChoice("type", {"forwardEuler", "symplectic"});
     if (const Dictionary* ns = sc.subDictPtr("neighbourSearch"))
         num.skinFraction = ns->getOrDefault<double>("skin", 0.1, between(0, 1));
+    if (const Dictionary* sh = sc.subDictPtr("shifting")) {
+        num.shifting.enabled = sh->getChoice("type", {"none", "deltaPlus"}) == "deltaPlus";
+        num.shifting.R = sh->getOrDefault<double>("R", 0.2, atLeast(0));
+        num.shifting.n = sh->getOrDefault<int>("n", 4, between(1, 8));
+        num.shifting.maxShiftFraction = sh->getOrDefault<double>("maxShift", 0.1, between(0, 0.5));
+    }
     return num;
 }
 

@@ -13,12 +13,14 @@
 //                            boundary         { type adami; slip noSlip; }       noSlip | freeSlip
 //                            timeIntegration  { type symplectic; }               symplectic | forwardEuler
 //                            neighbourSearch  { skin 0.1; }    skin as a fraction of the support radius
+//                            shifting         { type none; }   none | deltaPlus (R 0.2; n 4; maxShift 0.1;)
 #include <filesystem>
 #include <array>
 #include <string>
 
 #include "core/dictionary/Dictionary.hpp"
 #include "fluid/FluidScene.hpp"
+#include "fluid/ParticleShifting.hpp"
 
 namespace op {
 
@@ -29,6 +31,7 @@ struct FluidNumerics {
     double freeSurfaceLevel = 0;  // NaN-free: 0 means "the top of the fluid"
     bool hasDomain = false;
     std::array<double, 3> domainMin{}, domainMax{};
+    ShiftingSettings shifting;
 };
 
 struct FluidCaseDictionaries {
