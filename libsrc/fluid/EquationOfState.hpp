@@ -3,6 +3,7 @@
 //   linear:  p = c0^2 (rho - rho0) + p0                     (the delta-SPH papers)
 //   tait:    p = B ((rho/rho0)^gamma - 1) + p0, B = c0^2 rho0 / gamma   (SPHysics, DualSPHysics)
 // Evaluated per particle (not per pair), so a switch on the type costs nothing measurable.
+#include <algorithm>
 #include <cmath>
 
 namespace op {
@@ -25,14 +26,6 @@ struct EquationOfState {
         const double q = p - backgroundPressure;
         if (type == Type::linear) return rho0 + q / (c0 * c0);
         return rho0 * std::pow(std::max(1 + q / B(), 1e-12), 1 / gamma);
-    }
-
-    // The density difference rho_j - rho_i of a still fluid between two points a height difference apart:
-    // g . r_ji is the hydrostatic pressure change per unit density (Fourtakas et al. 2019).
-    double hydrostaticDensityDifference(double gDotRji) const {
-        const double dp = rho0 * gDotRji;
-        if (type == Type::linear) return dp / (c0 * c0);
-        return rho0 * (std::pow(std::max(1 + dp / B(), 1e-12), 1 / gamma) - 1);
     }
 };
 
