@@ -105,7 +105,7 @@ TEST_CASE("generation errors name the file, the line and the key", "[generator]"
     const std::string empty = message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
     CHECK_THAT(empty, Catch::Contains("holds no particle"));
     const std::string badField = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 5); } } }\n");
-    CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("'") );
+    CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("fields/u") && Catch::Contains("found 5"));
     const std::string misspelt = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
     CHECK_THAT(misspelt, Catch::Contains("materal") && Catch::Contains("material"));
     const std::string badDim = message("dimension 4;\nspacing 0.1;\nregions {}\n");
