@@ -26,6 +26,8 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra)
+# Nothing reads errno after a math call; without this g++ cannot vectorise sqrt in the SPH pair loops.
+add_compile_options(-fno-math-errno)
 # g++ 12 reports false -Wrestrict/-Wstringop-overflow warnings inside libstdc++'s std::string at -O3 (GCC bugs
 # 105329, 105651); they are not in our code and would break -Werror builds.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -18,10 +18,14 @@ namespace {
 
 const char* diffusionName(DensityDiffusion d) {
     switch (d) {
-        case DensityDiffusion::none: return "none";
-        case DensityDiffusion::molteniColagrossi: return "molteniColagrossi";
-        case DensityDiffusion::antuono: return "antuono";
-        case DensityDiffusion::fourtakas: return "fourtakas";
+        case DensityDiffusion::none:
+            return "none";
+        case DensityDiffusion::molteniColagrossi:
+            return "molteniColagrossi";
+        case DensityDiffusion::antuono:
+            return "antuono";
+        case DensityDiffusion::fourtakas:
+            return "fourtakas";
     }
     return "none";
 }
@@ -65,7 +69,8 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
         }
         for (std::size_t i = 0; i < ps.size(); ++i) {
             if (f_.V[i] <= 0) f_.V[i] = std::pow(par.dx, Dim);
-            if (!hadMass || f_.m[i] <= 0) f_.m[i] = (ps.kind(i) == ParticleKind::fluid ? f_.rho[i] : par.rho0) * f_.V[i];
+            if (!hadMass || f_.m[i] <= 0)
+                f_.m[i] = (ps.kind(i) == ParticleKind::fluid ? f_.rho[i] : par.rho0) * f_.V[i];
         }
     }
     // The domain: given, or the particles' box widened by one support (and by its own height upwards).
@@ -95,6 +100,12 @@ void DeltaSphSolver<Dim>::bindFields() {
 
 template <int Dim>
 void DeltaSphSolver<Dim>::sortParticles() {
+    verletStep_ = 0;
+    sortNow();
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::sortNow() {
     cells_.sortParticles(scene_.particles);
     bindFields();
     displacementSinceSort_ = 0;
@@ -109,15 +120,21 @@ void DeltaSphSolver<Dim>::evaluateWith() {
     const bool viscous = par.alpha > 0;
     auto run = [&](auto diffusionTag) {
         constexpr DensityDiffusion D = decltype(diffusionTag)::value;
-        if (viscous) fluidRates<Dim, Kernel, D, true>(f_, cells_, par, scene_.gravity, gradRho_);
-        else fluidRates<Dim, Kernel, D, false>(f_, cells_, par, scene_.gravity, gradRho_);
+        if (viscous)
+            fluidRates<Dim, Kernel, D, true>(f_, cells_, par, scene_.gravity, gradRho_);
+        else
+            fluidRates<Dim, Kernel, D, false>(f_, cells_, par, scene_.gravity, gradRho_);
     };
     switch (par.diffusion) {
-        case DensityDiffusion::none: run(std::integral_constant<DensityDiffusion, DensityDiffusion::none>{}); break;
+        case DensityDiffusion::none:
+            run(std::integral_constant<DensityDiffusion, DensityDiffusion::none>{});
+            break;
         case DensityDiffusion::molteniColagrossi:
             run(std::integral_constant<DensityDiffusion, DensityDiffusion::molteniColagrossi>{});
             break;
-        case DensityDiffusion::antuono: run(std::integral_constant<DensityDiffusion, DensityDiffusion::antuono>{}); break;
+        case DensityDiffusion::antuono:
+            run(std::integral_constant<DensityDiffusion, DensityDiffusion::antuono>{});
+            break;
         case DensityDiffusion::fourtakas:
             run(std::integral_constant<DensityDiffusion, DensityDiffusion::fourtakas>{});
             break;
@@ -176,13 +193,21 @@ StepStatistics DeltaSphSolver<Dim>::statistics(double dt) const {
 template <int Dim>
 void DeltaSphSolver<Dim>::moved(double distance) {
     displacementSinceSort_ += distance;
-    if (displacementSinceSort_ > 0.5 * cells_.skin()) sortParticles();
+    if (displacementSinceSort_ <= 0.5 * cells_.skin()) return;
+    if (numerics_.integrator == "verlet")
+        sortCarrying();  // the previous level travels with its particles
+    else
+        sortNow();
 }
 
 template <int Dim>
 void DeltaSphSolver<Dim>::step(double dt, double time) {
-    if (numerics_.integrator == "forwardEuler") stepForwardEuler(dt, time);
-    else stepSymplectic(dt, time);
+    if (numerics_.integrator == "forwardEuler")
+        stepForwardEuler(dt, time);
+    else if (numerics_.integrator == "verlet")
+        stepVerlet(dt, time);
+    else
+        stepSymplectic(dt, time);
     if (numerics_.shifting.enabled) shift(dt);
     checkState(time);
 }
@@ -257,13 +282,50 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     moved(0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
 }
 
+// Verlet (Verlet 1967; DualSPHysics' default scheme), one rate evaluation per step:
+//   u(n+1) = u(n-1) + (dt(n-1) + dt) a(n),  rho(n+1) = rho(n-1) + (dt(n-1) + dt) Drho(n),
+//   x(n+1) = x(n) + dt u(n) + dt^2/2 a(n),
+// with every eulerEvery-th step (and the first after a sort for a write, so restarts are exact) the Euler form
+// u(n+1) = u(n) + dt a(n), rho(n+1) = rho(n) + dt Drho(n), which damps the leapfrog's odd-even mode.
+template <int Dim>
+void DeltaSphSolver<Dim>::stepVerlet(double dt, double time) {
+    const std::size_t n = f_.fluidEnd;
+    for (int d = 0; d < Dim; ++d) u0_[d].resize(n), x0_[d].clear();
+    rho0_.resize(n);
+    const bool euler = verletStep_ == 0;
+    const double span = euler ? dt : previousDeltaT_ + dt;
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    double umax2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : umax2)
+    for (std::ptrdiff_t i = b; i < e; ++i) {
+        double u2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+            const double u = f_.u[d][i], a = f_.a[d][i];
+            f_.x[d][i] += dt * u + 0.5 * dt * dt * a;
+            f_.u[d][i] = (euler ? u : u0_[d][i]) + span * a;
+            u0_[d][i] = u;
+            u2 += u * u;
+        }
+        const double rho = f_.rho[i];
+        f_.rho[i] = (euler ? rho : rho0_[i]) + span * f_.drho[i];
+        rho0_[i] = rho;
+        umax2 = std::max(umax2, u2);
+    }
+    verletStep_ = (verletStep_ + 1) % numerics_.eulerEvery;
+    previousDeltaT_ = dt;
+    motion_.apply(f_, scene_.particles, time);
+    moved(std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
+    evaluateRates();
+}
+
 // delta+-SPH particle shifting, once per step after the integrator.
 template <int Dim>
 void DeltaSphSolver<Dim>::shift(double dt) {
     const double umax = statistics(0).umax;
     double largest = 0;
     withKernel<Dim>(scene_.parameters.kernel, [&](auto kernel) {
-        largest = particleShifts<Dim, decltype(kernel)>(f_, cells_, scene_.parameters, numerics_.shifting, dt, umax, shift_);
+        largest =
+            particleShifts<Dim, decltype(kernel)>(f_, cells_, scene_.parameters, numerics_.shifting, dt, umax, shift_);
     });
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
 #pragma omp parallel for schedule(static)
@@ -276,18 +338,23 @@ void DeltaSphSolver<Dim>::shift(double dt) {
 template <int Dim>
 void DeltaSphSolver<Dim>::sortCarrying() {
     auto& ps = scene_.particles;
+    const bool withPosition = !x0_[0].empty();  // Verlet carries only u and rho
     Field& x0 = ps.addField("stepStartPosition", FieldType::vector);
     Field& u0 = ps.addField("stepStartVelocity", FieldType::vector);
-    for (int d = 0; d < Dim; ++d)
-        std::copy(x0_[d].begin(), x0_[d].end(), x0.comp[d].begin()), std::copy(u0_[d].begin(), u0_[d].end(), u0.comp[d].begin());
+    for (int d = 0; d < Dim; ++d) {
+        if (withPosition) std::copy(x0_[d].begin(), x0_[d].end(), x0.comp[d].begin());
+        std::copy(u0_[d].begin(), u0_[d].end(), u0.comp[d].begin());
+    }
     Field& r0 = ps.addField("stepStartDensity", FieldType::scalar);
     std::copy(rho0_.begin(), rho0_.end(), r0.comp[0].begin());
-    sortParticles();
+    sortNow();
     const Field& x1 = ps.field("stepStartPosition");
     const Field& u1 = ps.field("stepStartVelocity");
     const std::size_t n = f_.fluidEnd;
-    for (int d = 0; d < Dim; ++d)
-        std::copy_n(x1.comp[d].begin(), n, x0_[d].begin()), std::copy_n(u1.comp[d].begin(), n, u0_[d].begin());
+    for (int d = 0; d < Dim; ++d) {
+        if (withPosition) std::copy_n(x1.comp[d].begin(), n, x0_[d].begin());
+        std::copy_n(u1.comp[d].begin(), n, u0_[d].begin());
+    }
     std::copy_n(ps.field("stepStartDensity").comp[0].begin(), n, rho0_.begin());
     ps.removeField("stepStartPosition");
     ps.removeField("stepStartVelocity");
@@ -319,9 +386,12 @@ void DeltaSphSolver<Dim>::checkState(double time) const {
     os << ")";
     bool outside = false;
     for (int d = 0; d < Dim; ++d) outside = outside || !(f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d]);
-    if (outside) os << "; it left the domain (through a wall or too fast)";
-    else if (!std::isfinite(f_.rho[i])) os << "; the state is not a number";
-    else os << "; its density is more than 50 % away from rho0";
+    if (outside)
+        os << "; it left the domain (through a wall or too fast)";
+    else if (!std::isfinite(f_.rho[i]))
+        os << "; the state is not a number";
+    else
+        os << "; its density is more than 50 % away from rho0";
     os << ". The last time folder written is intact. Try a smaller maxCo, a larger c0, or more viscosity.";
     throw FatalError(os.str());
 }
@@ -354,13 +424,16 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     if (par.diffusion == DensityDiffusion::antuono) os << " densityGradient(renormalised)";
     os << " rates(continuity, momentum";
     if (par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;
-    if (par.diffusion != DensityDiffusion::none) os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
+    if (par.diffusion != DensityDiffusion::none)
+        os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
     os << ")\n";
     for (const auto& m : motion_.describe()) os << "Moving walls: " << m << "\n";
     if (numerics_.shifting.enabled)
         os << "Shifting: deltaPlus (R " << numerics_.shifting.R << ", n " << numerics_.shifting.n
            << ", free-surface detection by the renormalisation matrix)\n";
-    os << "Integrator: " << numerics_.integrator << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
+    os << "Integrator: " << numerics_.integrator;
+    if (numerics_.integrator == "verlet") os << " (Euler step every " << numerics_.eulerEvery << ")";
+    os << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
     os << "Fields:";
     for (const auto& fld : ps.fields()) os << " " << fld.name;
     os << "\n";

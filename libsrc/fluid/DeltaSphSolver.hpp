@@ -3,7 +3,8 @@
 //   (1) wall boundary: Adami extrapolation of pressure, density and no-slip velocity onto the dummy particles,
 //   (2) renormalised density gradient (only with Antuono's diffusion),
 //   (3) continuity and momentum rates of every fluid particle,
-// composed into the chosen integrator (symplectic predictor-corrector by default, the seed's forward Euler by name).
+// composed into the chosen integrator (symplectic predictor-corrector by default; Verlet, one evaluation per step,
+// as DualSPHysics' default; the seed's forward Euler).
 // Only the passes a case needs are assembled: delta = 0 drops the diffusion and its gradient pass, alpha = 0 drops
 // the viscous term, a case without walls runs no wall pass.
 #include <array>
@@ -35,7 +36,8 @@ public:
     double stableDeltaT(double maxCo) const;
     // Advances the state by dt; throws FatalError naming the particle when the run diverges.
     void step(double dt, double time);
-    // Sorts particles by cell now (before a write, so that a restart continues with the same order).
+    // Sorts particles by cell now (before a write, so that a restart continues with the same order). It also ends
+    // the Verlet scheme's two-level history: the next step is its Euler step, in a run and in its restart alike.
     void sortParticles();
 
     StepStatistics statistics(double dt) const;
@@ -54,6 +56,8 @@ private:
     void checkState(double time) const;
     void stepForwardEuler(double dt, double time);
     void stepSymplectic(double dt, double time);
+    void stepVerlet(double dt, double time);
+    void sortNow();
     void moved(double distance);
     void sortCarrying();
     void shift(double dt);
@@ -65,8 +69,11 @@ private:
     FluidFields<Dim> f_;
     CellList<Dim> cells_;
     std::array<std::vector<double>, Dim> gradRho_;
-    std::array<std::vector<double>, Dim> x0_, u0_;  // start-of-step state of the symplectic scheme
+    // Start-of-step state of the symplectic scheme; Verlet keeps the previous level's u and rho in u0_ and rho0_.
+    std::array<std::vector<double>, Dim> x0_, u0_;
     std::vector<double> rho0_;
+    int verletStep_ = 0;  // steps since the last Verlet Euler step; 0: the next one is an Euler step
+    double previousDeltaT_ = 0;
     std::array<std::vector<double>, Dim> shift_;
     std::vector<double> volume_;
     WallMotion<Dim> motion_;  // current particle volumes, refreshed at every rate evaluation

@@ -45,8 +45,10 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     p.dx = dx;
 
     // Gravity.
-    if constexpr (Dim == 2) scene.gravity = dicts.g.get<Vec2>("value");
-    else scene.gravity = dicts.g.get<Vec3>("value");
+    if constexpr (Dim == 2)
+        scene.gravity = dicts.g.get<Vec2>("value");
+    else
+        scene.gravity = dicts.g.get<Vec3>("value");
     const double gMag = scene.gravity.norm();
 
     // Fluid properties.
@@ -75,14 +77,18 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
 
     if (const Dictionary* init = fp.subDictPtr("initialisation")) {
         num.hydrostaticInit = init->getChoice("type", {"hydrostatic", "none"}) == "hydrostatic";
-        if (num.hydrostaticInit) num.freeSurfaceLevel = init->getOrDefault<double>("freeSurfaceLevel", 0.0);
-        else init->markUsed("freeSurfaceLevel");
+        if (num.hydrostaticInit)
+            num.freeSurfaceLevel = init->getOrDefault<double>("freeSurfaceLevel", 0.0);
+        else
+            init->markUsed("freeSurfaceLevel");
     }
     if (const Dictionary* domain = fp.subDictPtr("domain")) {
         num.hasDomain = true;
         Vec<Dim> lo, hi;
-        if constexpr (Dim == 2) lo = domain->get<Vec2>("min"), hi = domain->get<Vec2>("max");
-        else lo = domain->get<Vec3>("min"), hi = domain->get<Vec3>("max");
+        if constexpr (Dim == 2)
+            lo = domain->get<Vec2>("min"), hi = domain->get<Vec2>("max");
+        else
+            lo = domain->get<Vec3>("min"), hi = domain->get<Vec3>("max");
         for (int d = 0; d < Dim; ++d) num.domainMin[d] = lo[d], num.domainMax[d] = hi[d];
     }
 
@@ -113,7 +119,9 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     bc.getChoice("type", {"adami"});
     p.slip = bc.getChoice("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip" ? WallSlip::noSlip : WallSlip::freeSlip;
 
-    num.integrator = sc.subDict("timeIntegration").getChoice("type", {"forwardEuler", "symplectic"});
+    const Dictionary& ti = sc.subDict("timeIntegration");
+    num.integrator = ti.getChoice("type", {"forwardEuler", "symplectic", "verlet"});
+    if (num.integrator == "verlet") num.eulerEvery = ti.getOrDefault<int>("eulerEvery", 40, between(1, 1000000));
     if (const Dictionary* ns = sc.subDictPtr("neighbourSearch"))
         num.skinFraction = ns->getOrDefault<double>("skin", 0.1, between(0, 1));
     if (const Dictionary* sh = sc.subDictPtr("shifting")) {

@@ -3,19 +3,20 @@
 //
 // constant/g                 value (0 -9.81);                         (dimensions [0 1 -2 0 0 0 0] optional)
 // constant/fluidProperties   rho0 1000;
-//                            c0 20;                  or  soundSpeed { factor 10; referenceHeight 0.6; }  c0 = factor sqrt(|g| H)
-//                            equationOfState { type linear; }         linear | tait (gamma 7), backgroundPressure 0
-//                            initialisation  { type hydrostatic; freeSurfaceLevel 0.6; }   none | hydrostatic
-//                            domain { min (..); max (..); }           optional: particles leaving it stop the run
+//                            c0 20;                  or  soundSpeed { factor 10; referenceHeight 0.6; }  c0 = factor
+//                            sqrt(|g| H) equationOfState { type linear; }         linear | tait (gamma 7),
+//                            backgroundPressure 0 initialisation  { type hydrostatic; freeSurfaceLevel 0.6; }   none |
+//                            hydrostatic domain { min (..); max (..); }           optional: particles leaving it stop
+//                            the run
 // system/sphSchemes          kernel           { type renormalisedGaussian; hdx 1.33; }
-//                            densityDiffusion { type antuono; delta 0.1; }   none | molteniColagrossi | antuono | fourtakas
-//                            viscosity        { type artificial; alpha 0.02; }   none | artificial
-//                            boundary         { type adami; slip noSlip; }       noSlip | freeSlip
-//                            timeIntegration  { type symplectic; }               symplectic | forwardEuler
-//                            neighbourSearch  { skin 0.1; }    skin as a fraction of the support radius
-//                            shifting         { type none; }   none | deltaPlus (R 0.2; n 4; maxShift 0.1;)
-#include <filesystem>
+//                            densityDiffusion { type antuono; delta 0.1; }   none | molteniColagrossi | antuono |
+//                            fourtakas viscosity        { type artificial; alpha 0.02; }   none | artificial boundary
+//                            { type adami; slip noSlip; }       noSlip | freeSlip timeIntegration  { type symplectic; }
+//                            symplectic | verlet (eulerEvery 40;) | forwardEuler neighbourSearch  { skin 0.1; }    skin
+//                            as a fraction of the support radius shifting         { type none; }   none | deltaPlus (R
+//                            0.2; n 4; maxShift 0.1;)
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include "core/dictionary/Dictionary.hpp"
@@ -26,6 +27,7 @@ namespace op {
 
 struct FluidNumerics {
     std::string integrator = "symplectic";
+    int eulerEvery = 40;  // Verlet: every n-th step is an Euler step
     double skinFraction = 0.1;
     bool hydrostaticInit = false;
     double freeSurfaceLevel = 0;  // NaN-free: 0 means "the top of the fluid"

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/VectorisableExp.hpp"
+
 namespace op {
 
 template <int Dim>
@@ -21,11 +23,12 @@ struct RenormalisedGaussian {
         return std::max(std::exp(-q * q) - c0, 0.0) / (norm * hPow(h));  // never negative by rounding
     }
 
-    // (dW/dr)/r = -2 exp(-q^2) / (norm h^(Dim+2)); the shift C0 does not enter the derivative.
+    // (dW/dr)/r = -2 exp(-q^2) / (norm h^(Dim+2)); the shift C0 does not enter the derivative. The exp is one the
+    // compiler vectorises: this is the innermost expression of every pair loop.
     static double gradFactor(double r, double h) {
         const double q = r / h;
         if (q >= 3.0) return 0.0;
-        return -2.0 * std::exp(-q * q) / (norm * hPow(h) * h * h);
+        return -2.0 * vectorisableExp(-q * q) / (norm * hPow(h) * h * h);
     }
 
     // exp(-9), the value at the cut-off, and the normalisation times h^Dim (literals so that they fold into the

@@ -49,6 +49,10 @@ public:
     void forEachNeighbour(std::size_t i, ParticleKind kind, F&& f) const;
     template <class F>
     void forEachNeighbour(std::size_t i, F&& f) const;
+    // The candidate ranges themselves, unfiltered: f(b, e, shift) for the contiguous index ranges [b, e) of the
+    // adjacent cells (j = i and j beyond the search radius included), for loops that mask instead of branching.
+    template <class F>
+    void forEachCandidateRange(std::size_t i, ParticleKind kind, F&& f) const;
 
     double searchRadius() const { return rc_; }
     double skin() const { return skin_; }
@@ -69,9 +73,10 @@ private:
     }
     void setUpGrid(const ParticleSet<Dim>& set);
 
-    template <class F>
+    // Mode 0: f(j, rij, r2) per neighbour; 1: f(b, e, shift) per candidate range.
+    template <int Mode = 0, class F>
     void visitKind(std::size_t i, int kind, F& f) const;
-    template <class F>
+    template <int Mode, class F>
     static void visitRange(std::size_t i, std::size_t b, std::size_t e, const std::array<const double*, Dim>& x,
                            const std::array<double, Dim>& xi, const std::array<double, Dim>& shift, double rc2, F& f);
 
@@ -102,43 +107,53 @@ void CellList<Dim>::forEachNeighbour(std::size_t i, ParticleKind kind, F&& f) co
 
 template <int Dim>
 template <class F>
+void CellList<Dim>::forEachCandidateRange(std::size_t i, ParticleKind kind, F&& f) const {
+    visitKind<1>(i, static_cast<int>(kind), f);
+}
+
+template <int Dim>
+template <class F>
 void CellList<Dim>::forEachNeighbour(std::size_t i, F&& f) const {
     for (int k = 0; k < nParticleKinds; ++k)
         if (set_->count(static_cast<ParticleKind>(k)) > 0) visitKind(i, k, f);
 }
 
 template <int Dim>
-template <class F>
+template <int Mode, class F>
 void CellList<Dim>::visitRange(std::size_t i, std::size_t b, std::size_t e, const std::array<const double*, Dim>& x,
                                const std::array<double, Dim>& xi, const std::array<double, Dim>& shift, double rc2,
                                F& f) {
-    // Two passes per chunk keep the distance test free of unpredictable branches: the first (vectorisable)
-    // compacts the indices within range, the second calls f for those only.
-    constexpr std::size_t chunk = 128;
-    std::array<std::size_t, chunk> hit;
-    std::array<double, chunk> hitR2;
-    for (std::size_t from = b; from < e; from += chunk) {
-        const std::size_t to = std::min(e, from + chunk);
-        std::size_t n = 0;
-        for (std::size_t j = from; j < to; ++j) {
-            Vec<Dim> rij;
-            for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
-            const double r2 = squaredLength<Dim>(rij);
-            hit[n] = j;
-            hitR2[n] = r2;
-            n += static_cast<std::size_t>((r2 < rc2) & (j != i));
-        }
-        for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t j = hit[k];
-            Vec<Dim> rij;
-            for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
-            f(j, static_cast<const Vec<Dim>&>(rij), hitR2[k]);
+    if constexpr (Mode == 1) {
+        if (e > b) f(b, e, shift);
+    } else {
+        // Two passes per chunk keep the distance test free of unpredictable branches: the first (vectorisable)
+        // compacts the indices within range, the second calls f for those only.
+        constexpr std::size_t chunk = 128;
+        std::array<std::size_t, chunk> hit;
+        std::array<double, chunk> hitR2;
+        for (std::size_t from = b; from < e; from += chunk) {
+            const std::size_t to = std::min(e, from + chunk);
+            std::size_t n = 0;
+            for (std::size_t j = from; j < to; ++j) {
+                Vec<Dim> rij;
+                for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
+                const double r2 = squaredLength<Dim>(rij);
+                hit[n] = j;
+                hitR2[n] = r2;
+                n += static_cast<std::size_t>((r2 < rc2) & (j != i));
+            }
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::size_t j = hit[k];
+                Vec<Dim> rij;
+                for (int d = 0; d < Dim; ++d) rij[d] = (xi[d] - x[d][j]) - shift[d];
+                f(j, static_cast<const Vec<Dim>&>(rij), hitR2[k]);
+            }
         }
     }
 }
 
 template <int Dim>
-template <class F>
+template <int Mode, class F>
 void CellList<Dim>::visitKind(std::size_t i, int kind, F& f) const {
     std::array<const double*, Dim> x;
     std::array<double, Dim> xi;
@@ -165,18 +180,18 @@ void CellList<Dim>::visitKind(std::size_t i, int kind, F& f) const {
         if (!periodicX || (cx > 0 && cx < nx - 1)) {
             const int x0 = cx > 0 ? cx - 1 : 0;
             const int x1 = cx < nx - 1 ? cx + 1 : nx - 1;
-            visitRange(i, S[rowBase + x0], S[rowBase + x1 + 1], x, xi, shift, rc2_, f);
+            visitRange<Mode>(i, S[rowBase + x0], S[rowBase + x1 + 1], x, xi, shift, rc2_, f);
             return;
         }
         // Periodic x at the first or last cell (nx >= 3): the near part, then the wrapped cell.
         if (cx == 0) {
-            visitRange(i, S[rowBase], S[rowBase + 2], x, xi, shift, rc2_, f);
+            visitRange<Mode>(i, S[rowBase], S[rowBase + 2], x, xi, shift, rc2_, f);
             shift[0] = -period_[0];
-            visitRange(i, S[rowBase + nx - 1], S[rowBase + nx], x, xi, shift, rc2_, f);
+            visitRange<Mode>(i, S[rowBase + nx - 1], S[rowBase + nx], x, xi, shift, rc2_, f);
         } else {
-            visitRange(i, S[rowBase + nx - 2], S[rowBase + nx], x, xi, shift, rc2_, f);
+            visitRange<Mode>(i, S[rowBase + nx - 2], S[rowBase + nx], x, xi, shift, rc2_, f);
             shift[0] = period_[0];
-            visitRange(i, S[rowBase], S[rowBase + 1], x, xi, shift, rc2_, f);
+            visitRange<Mode>(i, S[rowBase], S[rowBase + 1], x, xi, shift, rc2_, f);
         }
     };
     // Neighbour cell coordinate along axis d at offset o; false if it falls outside a non-periodic grid.

@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include <limits>
 #include "fluid/DeltaSphSolver.hpp"
 #include "fluid/functionObjects/Energies.hpp"
 #include "particles/generation/ParticleGenerator.hpp"
-#include <limits>
 
 namespace {
 
@@ -37,7 +37,8 @@ op::FluidScene<2> tank(double dx, op::DensityDiffusion diffusion, const std::str
 
 TEST_CASE("still water is an equilibrium of the discrete equations", "[deltaSph]") {
     const double dx = 0.025;
-    for (auto diffusion : {op::DensityDiffusion::antuono, op::DensityDiffusion::fourtakas, op::DensityDiffusion::none}) {
+    for (auto diffusion :
+         {op::DensityDiffusion::antuono, op::DensityDiffusion::fourtakas, op::DensityDiffusion::none}) {
         op::FluidNumerics num;
         num.hydrostaticInit = true;
         num.freeSurfaceLevel = 0.5;
@@ -49,8 +50,10 @@ TEST_CASE("still water is an equilibrium of the discrete equations", "[deltaSph]
         for (std::size_t i = ps.kindBegin(op::ParticleKind::fluid); i < ps.kindEnd(op::ParticleKind::fluid); ++i) {
             const double am = std::hypot(a(i, 0), a(i, 1));
             const double y = ps.x(1)[i];
-            if (y < 0.5 - 4 * dx) aInterior = std::max(aInterior, am);
-            else aSurface = std::max(aSurface, am);
+            if (y < 0.5 - 4 * dx)
+                aInterior = std::max(aInterior, am);
+            else
+                aSurface = std::max(aSurface, am);
             drhoMax = std::max(drhoMax, std::abs(drho(i)));
         }
         INFO("diffusion " << static_cast<int>(diffusion) << ": max |a| interior " << aInterior << ", near surface "
@@ -114,4 +117,12 @@ TEST_CASE("the symplectic default integrates an undamped flow stably; the seed's
     CHECK(symplectic < 0.05);
     CHECK(std::abs(half - symplectic) < 0.1 * symplectic);
     CHECK(euler > 5 * symplectic);
+}
+
+TEST_CASE("Verlet, one evaluation per step, keeps the undamped flow bounded like the symplectic scheme", "[deltaSph]") {
+    const double verlet = energyDrift("verlet", 3000);
+    const double symplectic = energyDrift("symplectic", 3000);
+    INFO("largest energy change / (rho g H^2 L / 2): verlet " << verlet << ", symplectic " << symplectic);
+    CHECK(verlet < 0.05);
+    CHECK(verlet < 2 * symplectic);
 }

@@ -104,6 +104,30 @@ std::set<Pair> cellListPairs(const op::CellList<Dim>& cells, const op::ParticleS
     return pairs;
 }
 
+// Pairs from the unfiltered candidate ranges, filtered here as a masked pair loop does; each pair once.
+template <int Dim>
+std::set<Pair> candidateRangePairs(const op::CellList<Dim>& cells, const op::ParticleSet<Dim>& s,
+                                   const op::PeriodicBox<Dim>& box, int kind) {
+    std::set<Pair> pairs;
+    std::size_t total = 0;
+    const double rc2 = cells.searchRadius() * cells.searchRadius();
+    for (std::size_t i = 0; i < s.size(); ++i)
+        cells.forEachCandidateRange(i, static_cast<op::ParticleKind>(kind),
+                                    [&](std::size_t b, std::size_t e, const std::array<double, Dim>& shift) {
+                                        for (std::size_t j = b; j < e; ++j) {
+                                            CHECK(s.kinds()[j] == kind);
+                                            op::Vec<Dim> rij;
+                                            for (int d = 0; d < Dim; ++d) rij[d] = (s.x(d)[i] - s.x(d)[j]) - shift[d];
+                                            if (j == i || op::squaredLength<Dim>(rij) >= rc2) continue;
+                                            CHECK(rij == separation(s, i, j, box));
+                                            pairs.insert({s.ids()[i], s.ids()[j]});
+                                            ++total;
+                                        }
+                                    });
+    CHECK(total == pairs.size());
+    return pairs;
+}
+
 // Sorting keeps every particle's data together and the ids unique; kinds become contiguous, cells sorted within
 // each kind (stable: ids rise within a cell), and the per-kind cell ranges tile the kind ranges.
 template <int Dim>
@@ -169,7 +193,11 @@ void compareWithBruteForce(std::vector<op::Vec<Dim>> x, double rc, const op::Per
     const auto got = cellListPairs(cells, set, box);
     CHECK(expected.size() > x.size());  // the test has neighbours to find
     CHECK(got == expected);
-    for (int k = 0; k < nKinds; ++k) CHECK(cellListPairs(cells, set, box, k) == bruteForce(set, rc, box, k));
+    for (int k = 0; k < nKinds; ++k) {
+        const auto ofKind = bruteForce(set, rc, box, k);
+        CHECK(cellListPairs(cells, set, box, k) == ofKind);
+        CHECK(candidateRangePairs(cells, set, box, k) == ofKind);
+    }
 }
 
 template <int Dim>
