@@ -20,3 +20,12 @@ foreach(allrun IN LISTS tutorial_allruns)
   set_tests_properties("tutorial: ${case_name}" PROPERTIES LABELS "tutorial;validation"
                        ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
 endforeach()
+
+# A deltaSphFluid run stopped and restarted continues bit for bit, with every integrator.
+if(TARGET deltaSphFluid)
+  add_test(NAME "deltaSphFluid: a restarted run continues bit for bit"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restartBitForBit ${CMAKE_SOURCE_DIR}/tutorials/deltaSphFluid/damBreak
+                   ${CMAKE_CURRENT_BINARY_DIR}/restartBitForBit)
+  set_tests_properties("deltaSphFluid: a restarted run continues bit for bit" PROPERTIES LABELS "tutorial;validation"
+                       ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
+endif()
