@@ -141,8 +141,10 @@ void DeltaSphSolver<Dim>::evaluateWith() {
     }
 }
 
+// Pressure from the equation of state and the current volumes m / rho (walls: their fixed volume), in the
+// current particle order: a sort (which rebinds the fields) leaves f_.Vc unset until this runs again.
 template <int Dim>
-void DeltaSphSolver<Dim>::evaluateRates() {
+void DeltaSphSolver<Dim>::updatePressureAndVolumes() {
     const FluidParameters& par = scene_.parameters;
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
     volume_.resize(scene_.particles.size());
@@ -153,7 +155,12 @@ void DeltaSphSolver<Dim>::evaluateRates() {
     }
     std::copy(f_.V + f_.wallBegin, f_.V + f_.wallEnd, volume_.begin() + static_cast<std::ptrdiff_t>(f_.wallBegin));
     f_.Vc = volume_.data();
-    withKernel<Dim>(par.kernel, [&](auto kernel) { evaluateWith<decltype(kernel)>(); });
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::evaluateRates() {
+    updatePressureAndVolumes();
+    withKernel<Dim>(scene_.parameters.kernel, [&](auto kernel) { evaluateWith<decltype(kernel)>(); });
 }
 
 template <int Dim>
@@ -234,9 +241,10 @@ void DeltaSphSolver<Dim>::stepForwardEuler(double dt, double time) {
     evaluateRates();
 }
 
-// Symplectic position-Verlet predictor-corrector (as DualSPHysics' Symplectic): density and positions advance
-// together, so the acoustic coupling of density and velocity is integrated consistently; two rate evaluations.
-//   predictor: rho*, x*, u* = state + dt/2 rates(n);   rates(n+1/2) at the predicted state
+// Symplectic position-Verlet predictor-corrector (DualSPHysics' Symplectic, with one rate evaluation per step
+// instead of two: the predictor reuses the rates of the previous step's midpoint). Density and positions advance
+// together, so the acoustic coupling of density and velocity is integrated consistently.
+//   predictor: rho*, x*, u* = state + dt/2 rates(n-1/2);   rates(n+1/2) at the predicted state
 //   corrector: u(n+1) = u(n) + dt a(n+1/2);  x(n+1) = x(n) + dt/2 (u(n) + u(n+1));
 //              rho(n+1) = rho(n) (2 - eps) / (2 + eps),  eps = -dt Drho(n+1/2) / rho(n+1/2)
 template <int Dim>
@@ -322,6 +330,7 @@ void DeltaSphSolver<Dim>::stepVerlet(double dt, double time) {
 template <int Dim>
 void DeltaSphSolver<Dim>::shift(double dt) {
     const double umax = statistics(0).umax;
+    updatePressureAndVolumes();  // the step may have re-sorted the particles since the last rate evaluation
     double largest = 0;
     withKernel<Dim>(scene_.parameters.kernel, [&](auto kernel) {
         largest =

@@ -3,8 +3,8 @@
 //   (1) wall boundary: Adami extrapolation of pressure, density and no-slip velocity onto the dummy particles,
 //   (2) renormalised density gradient (only with Antuono's diffusion),
 //   (3) continuity and momentum rates of every fluid particle,
-// composed into the chosen integrator (symplectic predictor-corrector by default; Verlet, one evaluation per step,
-// as DualSPHysics' default; the seed's forward Euler).
+// composed into the chosen integrator (symplectic predictor-corrector by default; Verlet, as DualSPHysics' default;
+// the seed's forward Euler). Each evaluates the rates once per step.
 // Only the passes a case needs are assembled: delta = 0 drops the diffusion and its gradient pass, alpha = 0 drops
 // the viscous term, a case without walls runs no wall pass.
 #include <array>
@@ -45,14 +45,13 @@ public:
     std::size_t particleCount() const { return scene_.particles.size(); }
     // Mean number of neighbours (fluid and wall) of a fluid particle now; one extra pass, for throughput reports.
     double meanNeighbours() const;
-    // Rate evaluations per time step of the integrator (pair interactions per step = this x neighbours x fluid).
-    int evaluationsPerStep() const { return numerics_.integrator == "symplectic" ? 2 : 1; }
     // The passes and fields this case assembled, for the log.
     void describe(std::ostream& os) const;
 
 private:
     void bindFields();
     void evaluateRates();
+    void updatePressureAndVolumes();
     void checkState(double time) const;
     void stepForwardEuler(double dt, double time);
     void stepSymplectic(double dt, double time);

@@ -5,8 +5,12 @@
 # Configurations:
 #   tutorial  the tutorial's own schemes (renormalised Gaussian hdx 1.33, support 3h, Antuono, symplectic)
 #   wendland  Wendland C2 at hdx 1.41 with 2h support, Fourtakas delta 0.1, Verlet: the settings other codes use
+#   plain     the tutorial with alpha = 0 and delta = 0 (no viscosity term, no diffusion pass nor its gradient pass)
+#   shifting  the tutorial with delta+ particle shifting (and its free-surface detection pass)
+#   verlet    the tutorial with the Verlet integrator (one rate evaluation per step instead of two)
+# What each pass costs is the difference of wall time at equal resolution.
 # Usage: test/benchmarks/damBreakResolution.sh [-threads N] [-resolutions "10 20 40"] [-configs "tutorial wendland"]
-#                                               [-o DIR]
+#                                               [-o DIR]          (-configs all: every configuration above)
 # Run it on an otherwise idle machine. Needs deltaSphFluid, genParticles and opDictionary on PATH (etc/bashrc).
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,8 +27,12 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
+[ "$configs" = all ] && configs="tutorial wendland plain shifting verlet"
 for c in $configs; do
-    case "$c" in tutorial|wendland) ;; *) echo "unknown configuration '$c' (valid: tutorial wendland)" >&2; exit 1 ;; esac
+    case "$c" in
+        tutorial|wendland|plain|shifting|verlet) ;;
+        *) echo "unknown configuration '$c' (valid: tutorial wendland plain shifting verlet all)" >&2; exit 1 ;;
+    esac
 done
 mkdir -p "$out"
 csv="$out/damBreakResolution.csv"
@@ -38,15 +46,25 @@ for config in $configs; do
         cd "$work"
         opDictionary system/genParticlesDict -entry spacing -set "#calc \"\$a / $res\"" > /dev/null
         opDictionary system/controlDict -entry dx -set "#calc \"\$a / $res\"" > /dev/null
-        if [ "$config" = wendland ]; then
-            opDictionary system/sphSchemes -entry kernel/type -set wendlandC2 > /dev/null
-            opDictionary system/sphSchemes -entry kernel/hdx -set 1.41 > /dev/null
-            opDictionary system/sphSchemes -entry densityDiffusion/type -set fourtakas > /dev/null
-            opDictionary system/sphSchemes -entry timeIntegration/type -set verlet > /dev/null
-        fi
+        case "$config" in
+            wendland)
+                opDictionary system/sphSchemes -entry kernel/type -set wendlandC2 > /dev/null
+                opDictionary system/sphSchemes -entry kernel/hdx -set 1.41 > /dev/null
+                opDictionary system/sphSchemes -entry densityDiffusion/type -set fourtakas > /dev/null
+                opDictionary system/sphSchemes -entry timeIntegration/type -set verlet > /dev/null ;;
+            plain)
+                opDictionary system/sphSchemes -entry densityDiffusion/type -set none > /dev/null
+                opDictionary system/sphSchemes -entry viscosity/type -set none > /dev/null ;;
+            shifting) opDictionary system/sphSchemes -entry shifting/type -set deltaPlus > /dev/null ;;
+            verlet) opDictionary system/sphSchemes -entry timeIntegration/type -set verlet > /dev/null ;;
+        esac
         genParticles > log.genParticles
         start=$(date +%s.%N)
-        deltaSphFluid -threads "$threads" > log.deltaSphFluid
+        if ! deltaSphFluid -threads "$threads" > log.deltaSphFluid; then
+            echo "$config,$res,,,,,,,diverged,diverged" >> "$csv"
+            echo "$config a/dx $res: $(grep -m1 'FATAL' -A2 log.deltaSphFluid | tr '\n' ' ')"
+            cd - > /dev/null; rm -rf "$work"; continue
+        fi
         end=$(date +%s.%N)
         ./validate > log.validate || true
         /usr/bin/python3 - "$start" "$end" "$config" "$res" >> "$csv" <<'PY'
@@ -57,7 +75,7 @@ nf, nw = map(int, re.search(r"Particles: fluid (\d+), wall (\d+)", log).groups()
 steps, nbrs = re.search(r"Steps: (\d+), particle-steps/s: [\d.e+-]+, mean neighbours of a fluid particle: "
                         r"([\d.e+-]+)", log).groups()
 steps, nbrs = int(steps), float(nbrs)
-evaluations = 2 if re.search(r"Integrator: symplectic", log) else 1
+evaluations = 1  # every integrator evaluates the rates once per step
 val = open("log.validate").read()
 early = re.search(r"T <= 2.5 +\(\s*\d+ points\): RMS error in Z ([\d.]+)", val).group(1)
 every = re.search(r"all T +\(\s*\d+ points\): RMS error in Z ([\d.]+)", val).group(1)
@@ -75,7 +93,11 @@ import csv, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-rows = list(csv.DictReader(open(sys.argv[1])))
+allRows = list(csv.DictReader(open(sys.argv[1])))
+for r in allRows:
+    if r["front_rms_T2.5"] == "diverged":
+        print(f"{r['config']:9s} {r['a_over_dx']:>5s} diverged")
+rows = [r for r in allRows if r["front_rms_T2.5"] != "diverged"]
 print(f"{'config':9s} {'a/dx':>5s} {'particles':>9s} {'steps':>7s} {'wall [s]':>9s} {'p-steps/s':>10s} "
       f"{'pairs/s':>9s} {'RMS T<=2.5':>10s} {'RMS all':>8s}")
 for r in rows:

@@ -37,7 +37,7 @@ stats = re.search(r"Steps: (\d+), particle-steps/s: ([\d.e+-]+), mean neighbours
                   r"pair interactions/s: ([\d.e+-]+)", log)
 steps, nbrs = int(stats.group(1)), float(stats.group(3))
 ps = (nf + nw) * steps / wall
-evaluations = 2 if sys.argv[3] == "symplectic" else 1  # rate evaluations per step
+evaluations = 1  # every integrator evaluates the rates once per step
 pairs = nf * steps * evaluations * nbrs / wall
 front = np.loadtxt("postProcessing/front/0/surgeFront.dat", comments="#")
 a, g = 1.0, 9.81

@@ -60,10 +60,11 @@ int solve(const op::CommandLine& cmd, double dx) {
         monitor.endStep(time.value(), solver.particleCount(), time.elapsedCpuTime(), time.elapsedClockTime());
     }
     const double neighbours = solver.meanNeighbours();
-    const double fluidShare = static_cast<double>(solver.scene().nFluid()) / static_cast<double>(solver.particleCount());
+    const double fluidShare =
+        static_cast<double>(solver.scene().nFluid()) / static_cast<double>(solver.particleCount());
     std::cout << "Steps: " << monitor.steps() << ", particle-steps/s: " << monitor.particleStepsPerSecond()
-              << ", mean neighbours of a fluid particle: " << neighbours << ", pair interactions/s: "
-              << monitor.particleStepsPerSecond() * fluidShare * neighbours * solver.evaluationsPerStep() << "\n";
+              << ", mean neighbours of a fluid particle: " << neighbours
+              << ", pair interactions/s: " << monitor.particleStepsPerSecond() * fluidShare * neighbours << "\n";
     monitor.end();
     return 0;
 }

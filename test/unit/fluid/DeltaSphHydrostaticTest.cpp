@@ -126,3 +126,42 @@ TEST_CASE("Verlet, one evaluation per step, keeps the undamped flow bounded like
     CHECK(verlet < 0.05);
     CHECK(verlet < 2 * symplectic);
 }
+
+namespace {
+
+// Kinetic energy of a column 0.25 wide and 0.5 high collapsing in the 1 x 0.8 tank, after `steps` steps.
+double collapseKineticEnergy(bool shifting, int steps) {
+    const std::string dict =
+        "dimension 2; spacing 0.025; wallLayers 4; regions { walls { type tank; kind wall; "
+        "min (0 0); max (1 0.8); } water { type box; kind fluid; min (0 0); max (0.25 0.5); } }";
+    auto g = op::generateParticles<2>(op::Dictionary::fromString(dict, "genParticlesDict"), ".");
+    auto scene = tank(0.025, op::DensityDiffusion::antuono, "wendlandC2", 1.3);
+    scene.particles = std::move(g.particles);
+    op::FluidNumerics num;
+    num.shifting.enabled = shifting;
+    op::DeltaSphSolver<2> solver(std::move(scene), num, false);
+    double t = 0;
+    for (int k = 0; k < steps; ++k) {
+        const double dt = solver.stableDeltaT(0.2);
+        solver.step(dt, t += dt);
+    }
+    const auto& ps = solver.scene().particles;
+    const auto& u = ps.field("velocity");
+    const auto& m = ps.field("mass");
+    double e = 0;
+    for (std::size_t i = ps.kindBegin(op::ParticleKind::fluid); i < ps.kindEnd(op::ParticleKind::fluid); ++i)
+        e += 0.5 * m(i) * (u(i, 0) * u(i, 0) + u(i, 1) * u(i, 1));
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("particle shifting follows the particles through re-sorts of a collapsing column", "[deltaSph]") {
+    // The column's front moves by several cells, so the particles are re-sorted between the rate evaluation and
+    // the shift; the shift must use the volumes of the current order (it once read a stale, unset array).
+    const double plain = collapseKineticEnergy(false, 400);
+    const double shifted = collapseKineticEnergy(true, 400);
+    INFO("kinetic energy after 400 steps: without shifting " << plain << ", with " << shifted);
+    CHECK(plain > 0);
+    CHECK(std::abs(shifted - plain) < 0.05 * plain);  // shifting redistributes particles, not the bulk flow
+}
