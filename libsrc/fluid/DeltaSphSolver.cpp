@@ -34,7 +34,7 @@ const char* diffusionName(DensityDiffusion d) {
 
 template <int Dim>
 DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart,
-                                    double startTime, WallMotion<Dim> motion)
+                                    double startTime, WallMotion<Dim> motion, FloatingBodies<Dim> bodies)
     : scene_(std::move(scene)),
       numerics_(numerics),
       cells_(scene_.parameters.supportRadius, PeriodicBox<Dim>{},
@@ -88,9 +88,17 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
         }
     }
     motion_ = std::move(motion);
-    if (!restart) motion_.apply(f_, scene_.particles, startTime);
+    bodies_ = std::move(bodies);
+    if (!restart) placeBoundaries(startTime);
     sortParticles();
     if (!restart) evaluateRates();
+    bodies_.report(scene_.bodies);
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::placeBoundaries(double time) {
+    motion_.apply(f_, scene_.particles, time);
+    bodies_.place(f_, scene_.particles);
 }
 
 template <int Dim>
@@ -139,6 +147,8 @@ void DeltaSphSolver<Dim>::evaluateWith() {
             run(std::integral_constant<DensityDiffusion, DensityDiffusion::fourtakas>{});
             break;
     }
+    // The floating bodies' fluid forces, from the rates just evaluated.
+    bodies_.template computeForces<Kernel>(f_, scene_.particles, cells_, par);
 }
 
 // Pressure from the equation of state and the current volumes m / rho (walls: their fixed volume), in the
@@ -217,6 +227,7 @@ void DeltaSphSolver<Dim>::step(double dt, double time) {
         stepSymplectic(dt, time);
     if (numerics_.shifting.enabled) shift(dt);
     checkState(time);
+    bodies_.report(scene_.bodies);
 }
 
 // The seed's explicit Euler: every state variable advanced with the rates of the start of the step. First order
@@ -236,8 +247,9 @@ void DeltaSphSolver<Dim>::stepForwardEuler(double dt, double time) {
         f_.rho[i] += dt * f_.drho[i];
         umax2 = std::max(umax2, u2);
     }
-    motion_.apply(f_, scene_.particles, time);
-    moved(std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
+    bodies_.kick(0.5 * dt), bodies_.drift(dt), bodies_.kick(0.5 * dt);
+    placeBoundaries(time);
+    moved(std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
     evaluateRates();
 }
 
@@ -267,9 +279,11 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
         f_.rho[i] += 0.5 * dt * f_.drho[i];
         umax2 = std::max(umax2, u2);
     }
+    bodies_.saveStart();
+    bodies_.drift(0.5 * dt), bodies_.kick(0.5 * dt);
+    placeBoundaries(time - 0.5 * dt);
     // The start-of-step copies must follow the particles if the predictor's move triggers a re-sort.
-    motion_.apply(f_, scene_.particles, time - 0.5 * dt);
-    displacementSinceSort_ += 0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt;
+    displacementSinceSort_ += 0.5 * std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt;
     if (displacementSinceSort_ > 0.5 * cells_.skin()) sortCarrying();
     evaluateRates();
     umax2 = 0;
@@ -286,8 +300,10 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
         f_.rho[i] = rho0_[i] * (2 - eps) / (2 + eps);
         umax2 = std::max(umax2, u2);
     }
-    motion_.apply(f_, scene_.particles, time);
-    moved(0.5 * std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
+    bodies_.restoreStart();
+    bodies_.drift(0.5 * dt), bodies_.kick(dt), bodies_.drift(0.5 * dt);
+    placeBoundaries(time);
+    moved(0.5 * std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
 }
 
 // Verlet (Verlet 1967; DualSPHysics' default scheme), one rate evaluation per step:
@@ -321,8 +337,9 @@ void DeltaSphSolver<Dim>::stepVerlet(double dt, double time) {
     }
     verletStep_ = (verletStep_ + 1) % numerics_.eulerEvery;
     previousDeltaT_ = dt;
-    motion_.apply(f_, scene_.particles, time);
-    moved(std::max(std::sqrt(umax2), motion_.maxSpeed()) * dt);
+    bodies_.kick(0.5 * dt), bodies_.drift(dt), bodies_.kick(0.5 * dt);
+    placeBoundaries(time);
+    moved(std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
     evaluateRates();
 }
 
@@ -437,6 +454,7 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
         os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
     os << ")\n";
     for (const auto& m : motion_.describe()) os << "Moving walls: " << m << "\n";
+    for (const auto& b : bodies_.describe()) os << "Floating body: " << b << "\n";
     if (numerics_.shifting.enabled)
         os << "Shifting: deltaPlus (R " << numerics_.shifting.R << ", n " << numerics_.shifting.n
            << ", free-surface detection by the renormalisation matrix)\n";

@@ -15,6 +15,7 @@
 #include "fluid/FluidFields.hpp"
 #include "fluid/FluidSetup.hpp"
 #include "fluid/WallMotion.hpp"
+#include "fluid/rigid/FloatingBodies.hpp"
 #include "particles/neighbours/CellList.hpp"
 
 namespace op {
@@ -30,7 +31,7 @@ public:
     // Takes the scene (particles read from the start folder, parameters set), prepares the fields, and, at the
     // first start (no stored rates), initialises a hydrostatic state if asked and evaluates the rates once.
     DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart, double startTime = 0,
-                   WallMotion<Dim> motion = {});
+                   WallMotion<Dim> motion = {}, FloatingBodies<Dim> bodies = {});
 
     // The largest stable step from the acoustic (maxCo), force and viscous limits.
     double stableDeltaT(double maxCo) const;
@@ -58,6 +59,7 @@ private:
     void stepVerlet(double dt, double time);
     void sortNow();
     void moved(double distance);
+    void placeBoundaries(double time);  // prescribed walls at time, floating bodies at their current state
     void sortCarrying();
     void shift(double dt);
     template <class Kernel>
@@ -75,7 +77,8 @@ private:
     double previousDeltaT_ = 0;
     std::array<std::vector<double>, Dim> shift_;
     std::vector<double> volume_;
-    WallMotion<Dim> motion_;  // current particle volumes, refreshed at every rate evaluation
+    WallMotion<Dim> motion_;
+    FloatingBodies<Dim> bodies_;  // current particle volumes, refreshed at every rate evaluation
     double displacementSinceSort_ = 0;
     std::array<double, 3> domainMin_{}, domainMax_{};
 };

@@ -7,9 +7,11 @@
 //   fluid:          acceleration, densityRate (the last evaluated rates; written so a restart is exact)
 //   wall:           wallVelocity (the velocity the fluid sees: prescribed, or the no-slip mirror), wallAcceleration
 #include <string>
+#include <vector>
 
 #include "core/Vector.hpp"
 #include "fluid/EquationOfState.hpp"
+#include "fluid/rigid/FloatingBodyReport.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/neighbours/CellList.hpp"
 
@@ -19,14 +21,14 @@ enum class DensityDiffusion { none, molteniColagrossi, antuono, fourtakas };
 enum class WallSlip { noSlip, freeSlip };
 
 struct FluidParameters {
-    double rho0 = 1000;           // reference density [kg/m^3]
-    double c0 = 0;                // numerical sound speed [m/s]
-    double dx = 0;                // particle spacing [m]
-    double h = 0;                 // smoothing length [m]
-    double supportRadius = 0;     // kernel support [m]
-    std::string kernel;           // kernel name (renormalisedGaussian, wendlandC2, cubicSpline)
-    double alpha = 0;             // artificial viscosity (alpha h c0 rho0 pi_ij)
-    double delta = 0;             // density diffusion (delta h c0 D_i)
+    double rho0 = 1000;        // reference density [kg/m^3]
+    double c0 = 0;             // numerical sound speed [m/s]
+    double dx = 0;             // particle spacing [m]
+    double h = 0;              // smoothing length [m]
+    double supportRadius = 0;  // kernel support [m]
+    std::string kernel;        // kernel name (renormalisedGaussian, wendlandC2, cubicSpline)
+    double alpha = 0;          // artificial viscosity (alpha h c0 rho0 pi_ij)
+    double delta = 0;          // density diffusion (delta h c0 D_i)
     DensityDiffusion diffusion = DensityDiffusion::antuono;
     WallSlip slip = WallSlip::noSlip;
     EquationOfState eos;
@@ -37,6 +39,7 @@ struct FluidScene {
     ParticleSet<Dim> particles;
     FluidParameters parameters;
     Vec<Dim> gravity = Vec<Dim>::Zero();
+    std::vector<FloatingBodyReport<Dim>> bodies;  // the floating bodies' state after the last step
 
     // Ranges of the two kinds (valid after every sort).
     std::size_t fluidBegin() const { return particles.kindBegin(ParticleKind::fluid); }

@@ -28,7 +28,9 @@ int solve(const op::CommandLine& cmd, double dx) {
     std::cout << "Reading the particles of time " << time.startTimeName() << "\n";
     scene.particles = op::readCaseState<Dim>(cmd.caseDir(), time.startTimeName());
     op::WallMotion<Dim> motion(cmd.caseDir(), scene.particles);
-    op::DeltaSphSolver<Dim> solver(std::move(scene), numerics, restart, time.value(), std::move(motion));
+    op::FloatingBodies<Dim> bodies(cmd.caseDir(), scene.particles, scene.gravity, restart);
+    op::DeltaSphSolver<Dim> solver(std::move(scene), numerics, restart, time.value(), std::move(motion),
+                                   std::move(bodies));
     solver.describe(std::cout);
 
     op::FunctionObjectList<op::FluidScene<Dim>> functions(time, cmd.functionObjects());

@@ -1,0 +1,230 @@
+#include "fluid/rigid/FloatingBodies.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "core/dictionary/Dictionary.hpp"
+
+namespace op {
+
+namespace {
+
+template <int Dim>
+Vec<Dim> readVector(const Dictionary& d, const std::string& key) {
+    if constexpr (Dim == 2)
+        return d.get<Vec2>(key);
+    else
+        return d.get<Vec3>(key);
+}
+
+}  // namespace
+
+template <int Dim>
+FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles,
+                                    const Vec<Dim>& gravity, bool restart)
+    : gravity_(gravity) {
+    const auto file = caseDir / "constant" / "rigidBodies";
+    if (!std::filesystem::is_regular_file(file)) return;
+    const Dictionary dict = Dictionary::fromFile(file);
+    if (restart)
+        dict.fail(
+            "restarting a run with floating bodies is not supported yet (their state is not written): "
+            "start from time 0 (startFrom startTime; startTime 0;)");
+    const Dictionary info = Dictionary::fromFile(caseDir / "constant" / "particles" / "particleInfo");
+    const Dictionary& regions = info.subDict("regions");
+    const std::vector<std::string> regionNames = regions.keys();
+    bodyOfRegion_.assign(regionNames.size(), -1);
+    const IntField& region = particles.intField("region");
+    const Field& volume = particles.field("volume");
+    Field& offset = particles.addField("bodyOffset", FieldType::vector);
+    const std::vector<std::string> axisNames =
+        Dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+    for (const auto& e : dict.entries()) {
+        if (!e.isDict()) dict.failAt(e.keyword(), "each floating body is a dictionary { region ...; density ...; }");
+        dict.markUsed(e.keyword());
+        const Dictionary& d = e.dict();
+        Body body;
+        body.rb.name = e.keyword();
+        body.region = d.getChoice("region", regionNames);
+        const Dictionary& r = regions.subDict(body.region);
+        if (r.get<std::string>("kind") != "wall")
+            d.failAt("region", "region '" + body.region + "' is of kind " + r.get<std::string>("kind") +
+                                   "; a floating body is made of wall particles (kind wall in genParticlesDict)");
+        const int index = r.get<int>("index");
+        if (bodyOfRegion_[static_cast<std::size_t>(index)] >= 0)
+            d.failAt("region", "region '" + body.region + "' already belongs to another body");
+
+        // Geometry from the particles: volume, centre, inertia per unit density (each particle a cube of its
+        // volume, whose own inertia V dx^2/6 is added so that a solid block gets the continuum value).
+        double V = 0;
+        Vec<Dim> c = Vec<Dim>::Zero();
+        for (std::size_t i = particles.kindBegin(ParticleKind::wall); i < particles.kindEnd(ParticleKind::wall); ++i)
+            if (region.values[i] == index) V += volume(i), c += volume(i) * particles.position(i), ++body.particles;
+        if (body.particles == 0) d.failAt("region", "region '" + body.region + "' has no particles");
+        c /= V;
+        const bool hasMass = d.found("mass");
+        const double density =
+            hasMass ? d.get<double>("mass", greaterThan(0)) / V : d.get<double>("density", greaterThan(0));
+        body.rb.mass = density * V;
+        body.rb.centre = d.found("centreOfMass") ? readVector<Dim>(d, "centreOfMass") : c;
+        typename RotationTraits<Dim>::Inertia I{};
+        if constexpr (Dim == 3) I.setZero();
+        for (std::size_t i = particles.kindBegin(ParticleKind::wall); i < particles.kindEnd(ParticleKind::wall); ++i) {
+            if (region.values[i] != index) continue;
+            const Vec<Dim> s = particles.position(i) - body.rb.centre;
+            const double m = density * volume(i), a2 = std::pow(volume(i), 2.0 / Dim);
+            for (int k = 0; k < Dim; ++k) offset.comp[k][i] = s[k];
+            body.radius = std::max(body.radius, s.norm());
+            if constexpr (Dim == 2)
+                I += m * (s.squaredNorm() + a2 / 6);
+            else
+                I += m * ((s.squaredNorm() + a2 / 6) * Eigen::Matrix3d::Identity() - s * s.transpose());
+        }
+        body.rb.inertia = I;
+        if (d.found("inertia")) {
+            if constexpr (Dim == 2)
+                body.rb.inertia = d.get<double>("inertia", greaterThan(0));
+            else
+                body.rb.inertia = d.get<Eigen::Matrix3d>("inertia");
+        }
+        body.rb.velocity = d.found("velocity") ? readVector<Dim>(d, "velocity") : Vec<Dim>::Zero();
+        const bool fixed = d.getOrDefault<bool>("fixed", false);
+        for (const auto& axis : d.getOrDefault<std::vector<std::string>>("fixedAxes", {})) {
+            const auto it = std::find(axisNames.begin(), axisNames.end(), axis);
+            if (it == axisNames.end())
+                d.failAt("fixedAxes", "unknown axis '" + axis + "' (valid: x y" + (Dim == 3 ? " z)" : ")"));
+            body.rb.translationFixed[static_cast<std::size_t>(it - axisNames.begin())] = true;
+        }
+        if (fixed) body.rb.translationFixed.fill(true);
+        body.rb.rotationFixed = fixed || d.getOrDefault<bool>("fixedRotation", false);
+        if (const Dictionary* moorings = d.subDictPtr("moorings")) {
+            for (const auto& me : moorings->entries()) {
+                if (!me.isDict()) moorings->failAt(me.keyword(), "each mooring line is a dictionary { anchor ...; }");
+                moorings->markUsed(me.keyword());
+                const Dictionary& md = me.dict();
+                MooringSpring<Dim> s;
+                s.anchor = readVector<Dim>(md, "anchor");
+                s.fairlead = readVector<Dim>(md, "fairlead") - body.rb.centre;  // body frame = world frame at start
+                s.stiffness = md.get<double>("stiffness", greaterThan(0));
+                const double startLength = (s.fairlead + body.rb.centre - s.anchor).norm();
+                s.restLength = md.getOrDefault<double>("restLength", startLength, atLeast(0));
+                s.damping = md.getOrDefault<double>("damping", 0.0, atLeast(0));
+                s.tensionOnly = md.getOrDefault<bool>("tensionOnly", true);
+                md.checkUnused();
+                body.moorings.push_back(s);
+            }
+        }
+        d.checkUnused();
+        bodyOfRegion_[static_cast<std::size_t>(index)] = static_cast<int>(bodies_.size());
+        updateAccelerations(body);
+        bodies_.push_back(std::move(body));
+    }
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::updateAccelerations(Body& b) const {
+    Vec<Dim> F = b.fluidForce + b.rb.mass * gravity_;
+    AngularVector T = b.fluidTorque;
+    for (const auto& s : b.moorings) {
+        const Vec<Dim> f = s.force(b.rb);
+        F += f;
+        T += b.rb.torque(s.fairleadPosition(b.rb), f);
+    }
+    b.rb.accelerations(F, T, b.A, b.alpha);
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps) const {
+    if (bodies_.empty()) return;
+    const IntField& region = ps.intField("region");
+    const Field& offset = ps.field("bodyOffset");
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.wallBegin), e = static_cast<std::ptrdiff_t>(f.wallEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t kk = b; kk < e; ++kk) {
+        const int r = region.values[static_cast<std::size_t>(kk)];
+        if (!isBodyRegion(r)) continue;
+        const Body& body = bodies_[static_cast<std::size_t>(bodyOfRegion_[r])];
+        Vec<Dim> s;
+        for (int d = 0; d < Dim; ++d) s[d] = offset.comp[d][static_cast<std::size_t>(kk)];
+        const Vec<Dim> x = body.rb.pointPosition(s), u = body.rb.pointVelocity(s);
+        const Vec<Dim> a = body.rb.pointAcceleration(s, body.A, body.alpha);
+        for (int d = 0; d < Dim; ++d) f.x[d][kk] = x[d], f.u[d][kk] = u[d], f.a[d][kk] = a[d];
+    }
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::saveStart() {
+    for (auto& b : bodies_) b.start = b.rb;
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::restoreStart() {
+    for (auto& b : bodies_) b.rb = b.start;
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::kick(double dt) {
+    for (auto& b : bodies_) b.rb.kick(dt, b.A, b.alpha);
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::drift(double dt) {
+    for (auto& b : bodies_) b.rb.drift(dt);
+}
+
+template <int Dim>
+double FloatingBodies<Dim>::maxPointSpeed() const {
+    double v = 0;
+    for (const auto& b : bodies_) {
+        double w;
+        if constexpr (Dim == 2)
+            w = std::abs(b.rb.omega);
+        else
+            w = b.rb.omega.norm();
+        v = std::max(v, b.rb.velocity.norm() + w * b.radius);
+    }
+    return v;
+}
+
+template <int Dim>
+void FloatingBodies<Dim>::report(std::vector<FloatingBodyReport<Dim>>& out) const {
+    out.resize(bodies_.size());
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+        const Body& b = bodies_[k];
+        FloatingBodyReport<Dim>& r = out[k];
+        r.name = b.rb.name;
+        r.centre = b.rb.centre, r.velocity = b.rb.velocity, r.fluidForce = b.fluidForce;
+        r.mooringForce.setZero();
+        r.mooringTensions.clear();
+        for (const auto& s : b.moorings) r.mooringForce += s.force(b.rb), r.mooringTensions.push_back(s.tension(b.rb));
+        if constexpr (Dim == 2) {
+            r.rotation[0] = b.rb.orientation, r.omega[0] = b.rb.omega, r.fluidTorque[0] = b.fluidTorque;
+        } else {
+            const Eigen::AngleAxisd aa(b.rb.orientation);
+            r.rotation = aa.angle() * aa.axis(), r.omega = b.rb.omega, r.fluidTorque = b.fluidTorque;
+        }
+    }
+}
+
+template <int Dim>
+std::vector<std::string> FloatingBodies<Dim>::describe() const {
+    std::vector<std::string> lines;
+    for (const auto& b : bodies_) {
+        std::ostringstream s;
+        s << b.rb.name << " (region " << b.region << ", " << b.particles << " particles, mass " << b.rb.mass
+          << ", centre (" << b.rb.centre.transpose() << ")";
+        if (b.rb.rotationFixed &&
+            std::all_of(b.rb.translationFixed.begin(), b.rb.translationFixed.end(), [](bool x) { return x; }))
+            s << ", held fixed";
+        s << ", " << b.moorings.size() << " mooring lines)";
+        lines.push_back(s.str());
+    }
+    return lines;
+}
+
+template class FloatingBodies<2>;
+template class FloatingBodies<3>;
+
+}  // namespace op

@@ -1,0 +1,136 @@
+#pragma once
+// Floating rigid bodies made of wall particles, from constant/rigidBodies (numerics.md 3.1-3.2):
+//
+//   buoy
+//   {
+//       region      buoy;              // a wall region of constant/particles/particleInfo
+//       density     500;               // or: mass 12.5;  (centre of mass and inertia from the particles)
+//       velocity    (0 0);             // initial, optional
+//       fixed       no;                // held in place (the fluid force is still measured)
+//       fixedAxes   (x);               // optional: translation locked along these axes
+//       fixedRotation no;
+//       moorings
+//       {
+//           left { anchor (0.2 0); fairlead (0.45 0.3); stiffness 10000; restLength 0.35; damping 0; }
+//       }                              // fairlead: world point at the start; restLength: default the start length
+//   }
+//
+// The fluid sees the body's particles as Adami walls moving with the body, with the fluid's own particle mass
+// (their volume): the body's density enters only its mass and inertia, so a light body does not let the fluid in.
+// The force on a body is the reaction of the fluid-wall pair terms of the momentum equation (pressure and
+// viscosity) summed over its particles; with gravity and the moorings it drives the body inside the fluid
+// integrator's own stages.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fluid/FluidFields.hpp"
+#include "fluid/FluidScene.hpp"
+#include "fluid/rigid/MooringSpring.hpp"
+#include "fluid/rigid/RigidBody.hpp"
+#include "particles/neighbours/CellList.hpp"
+
+namespace op {
+
+template <int Dim>
+class FloatingBodies {
+public:
+    using AngularVector = typename RigidBody<Dim>::AngularVector;
+
+    FloatingBodies() = default;
+    // Reads constant/rigidBodies if it exists. Adds the particle field bodyOffset (body-frame offsets).
+    FloatingBodies(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles, const Vec<Dim>& gravity,
+                   bool restart);
+
+    bool empty() const { return bodies_.empty(); }
+    // Is wall region r part of a body?
+    bool isBodyRegion(int region) const {
+        return region >= 0 && region < static_cast<int>(bodyOfRegion_.size()) && bodyOfRegion_[region] >= 0;
+    }
+
+    // Sums the fluid force and torque on every body at the current state and updates its accelerations.
+    template <class Kernel>
+    void computeForces(const FluidFields<Dim>& f, const ParticleSet<Dim>& ps, const CellList<Dim>& cells,
+                       const FluidParameters& par);
+    // Places every body particle rigidly: position, velocity and acceleration.
+    void place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps) const;
+
+    // Integrator stages: remember / return to the start-of-step state, then kick and drift every body.
+    void saveStart();
+    void restoreStart();
+    void kick(double dt);
+    void drift(double dt);
+    // The fastest point of any body (for the neighbour-list skin).
+    double maxPointSpeed() const;
+
+    void report(std::vector<FloatingBodyReport<Dim>>& out) const;
+    std::vector<std::string> describe() const;
+
+private:
+    struct Body {
+        RigidBody<Dim> rb, start;
+        Vec<Dim> A = Vec<Dim>::Zero(), fluidForce = Vec<Dim>::Zero();
+        AngularVector alpha = RigidBody<Dim>::zeroAngular(), fluidTorque = RigidBody<Dim>::zeroAngular();
+        std::vector<MooringSpring<Dim>> moorings;
+        std::string region;
+        double radius = 0;  // farthest particle from the centre
+        std::size_t particles = 0;
+    };
+    void updateAccelerations(Body& b) const;
+
+    std::vector<Body> bodies_;
+    std::vector<int> bodyOfRegion_;  // region index -> body index, -1 for other regions
+    Vec<Dim> gravity_ = Vec<Dim>::Zero();
+    std::vector<double> particleForce_;  // scratch: Dim per wall particle
+};
+
+extern template class FloatingBodies<2>;
+extern template class FloatingBodies<3>;
+
+}  // namespace op
+
+namespace op {
+
+template <int Dim>
+template <class Kernel>
+void FloatingBodies<Dim>::computeForces(const FluidFields<Dim>& f, const ParticleSet<Dim>& ps,
+                                        const CellList<Dim>& cells, const FluidParameters& par) {
+    if (bodies_.empty()) return;
+    const double h = par.h, eta2 = 0.01 * h * h, viscCoeff = par.alpha * h * par.c0 * par.rho0;
+    const bool viscous = par.alpha > 0 && par.slip == WallSlip::noSlip;
+    const IntField& region = ps.intField("region");
+    particleForce_.assign(Dim * f.wallEnd, 0.0);
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.wallBegin), e = static_cast<std::ptrdiff_t>(f.wallEnd);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t kk = b; kk < e; ++kk) {
+        const std::size_t k = static_cast<std::size_t>(kk);
+        if (!isBodyRegion(region.values[k])) continue;
+        Vec<Dim> Fk = Vec<Dim>::Zero();
+        // The acceleration fluid particle i receives from k (FluidRates' wall term), with r_ik = -r_ki.
+        cells.forEachNeighbour(k, ParticleKind::fluid, [&](std::size_t i, const Vec<Dim>& rki, double r2) {
+            const double F = Kernel::gradFactor(std::sqrt(r2), h) * f.Vc[k];
+            const Vec<Dim> rik = -rki;
+            Vec<Dim> accI = (-(f.p[i] + f.p[k]) / f.rho[i] * F) * rik;
+            if (viscous) {
+                double uDotR = 0;
+                for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][k] - f.u[d][i]) * rik[d];
+                accI += (viscCoeff / f.rho[i] * (-uDotR / (r2 + eta2)) * F) * rik;
+            }
+            Fk -= f.m[i] * accI;
+        });
+        for (int d = 0; d < Dim; ++d) particleForce_[Dim * k + d] = Fk[d];
+    }
+    for (auto& body : bodies_) body.fluidForce.setZero(), body.fluidTorque = RigidBody<Dim>::zeroAngular();
+    for (std::size_t k = f.wallBegin; k < f.wallEnd; ++k) {
+        const int r = region.values[k];
+        if (!isBodyRegion(r)) continue;
+        Body& body = bodies_[static_cast<std::size_t>(bodyOfRegion_[r])];
+        Vec<Dim> Fk, xk;
+        for (int d = 0; d < Dim; ++d) Fk[d] = particleForce_[Dim * k + d], xk[d] = f.x[d][k];
+        body.fluidForce += Fk;
+        body.fluidTorque += body.rb.torque(xk, Fk);
+    }
+    for (auto& body : bodies_) updateAccelerations(body);
+}
+
+}  // namespace op
