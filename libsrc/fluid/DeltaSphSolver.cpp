@@ -91,7 +91,10 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
     bodies_ = std::move(bodies);
     if (!restart) placeBoundaries(startTime);
     sortParticles();
-    if (!restart) evaluateRates();
+    if (!restart) {
+        evaluateRates();
+        bodies_.pretension();  // lines that start at the body's static equilibrium, where asked
+    }
     bodies_.report(scene_.bodies);
 }
 

@@ -99,6 +99,7 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
         }
         if (fixed) body.rb.translationFixed.fill(true);
         body.rb.rotationFixed = fixed || d.getOrDefault<bool>("fixedRotation", false);
+        body.pretension = d.getOrDefault<bool>("pretension", false);
         if (const Dictionary* moorings = d.subDictPtr("moorings")) {
             for (const auto& me : moorings->entries()) {
                 if (!me.isDict()) moorings->failAt(me.keyword(), "each mooring line is a dictionary { anchor ...; }");
@@ -136,6 +137,34 @@ void FloatingBodies<Dim>::updateAccelerations(Body& b) const {
 }
 
 template <int Dim>
+void FloatingBodies<Dim>::pretension() {
+    for (auto& b : bodies_) {
+        if (!b.pretension || b.moorings.empty()) continue;
+        // Tensions T >= 0 along the unit vectors towards the anchors that sum to -(fluid force + weight).
+        const Vec<Dim> load = -(b.fluidForce + b.rb.mass * gravity_);
+        // The minimum-norm tensions T_k = u_k . (sum_l u_l u_l^T)^-1 load along the unit vectors u_k towards the
+        // anchors (exact for two lines in 2D); with all lines parallel each takes its share along them. Fixed-size
+        // algebra only: Eigen's dynamic products trip g++ 12's -Wmaybe-uninitialized under AVX-512.
+        std::vector<Vec<Dim>> u;
+        Eigen::Matrix<double, Dim, Dim> UUt = Eigen::Matrix<double, Dim, Dim>::Zero();
+        for (const auto& line : b.moorings) {
+            u.push_back((line.anchor - line.fairleadPosition(b.rb)).normalized());
+            UUt += u.back() * u.back().transpose();
+        }
+        const bool spans = std::abs(UUt.determinant()) > 1e-12;
+        const Vec<Dim> w = spans ? Vec<Dim>(UUt.inverse() * load) : Vec<Dim>(load / static_cast<double>(u.size()));
+        std::vector<double> T;
+        for (const auto& uk : u) T.push_back(uk.dot(w));
+        for (std::size_t k = 0; k < b.moorings.size(); ++k) {
+            auto& line = b.moorings[k];
+            const double length = (line.fairleadPosition(b.rb) - line.anchor).norm();
+            line.restLength = length - std::max(T[k], 0.0) / line.stiffness;
+        }
+        updateAccelerations(b);
+    }
+}
+
+template <int Dim>
 void FloatingBodies<Dim>::place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps) const {
     if (bodies_.empty()) return;
     const IntField& region = ps.intField("region");
@@ -149,8 +178,12 @@ void FloatingBodies<Dim>::place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps)
         Vec<Dim> s;
         for (int d = 0; d < Dim; ++d) s[d] = offset.comp[d][static_cast<std::size_t>(kk)];
         const Vec<Dim> x = body.rb.pointPosition(s), u = body.rb.pointVelocity(s);
-        const Vec<Dim> a = body.rb.pointAcceleration(s, body.A, body.alpha);
-        for (int d = 0; d < Dim; ++d) f.x[d][kk] = x[d], f.u[d][kk] = u[d], f.a[d][kk] = a[d];
+        // The acceleration Adami's wall pressure sees is left zero: with the body's own acceleration there, the
+        // wall pressure (and so the force on the body) would respond at once to the body's last acceleration,
+        // an explicit added-mass feedback that diverges for bodies lighter than their added mass (a density-100
+        // body reached 47 m/s in 0.01 s). The fluid still feels the body's motion through its velocity and
+        // through its own pressure, which responds within each acoustic time step.
+        for (int d = 0; d < Dim; ++d) f.x[d][kk] = x[d], f.u[d][kk] = u[d], f.a[d][kk] = 0.0;
     }
 }
 

@@ -9,6 +9,8 @@
 //       fixed       no;                // held in place (the fluid force is still measured)
 //       fixedAxes   (x);               // optional: translation locked along these axes
 //       fixedRotation no;
+//       pretension  no;                // yes: rest lengths set so that the lines balance the body's net load at
+//                                      // the start (its static equilibrium), instead of untensioned lines
 //       moorings
 //       {
 //           left { anchor (0.2 0); fairlead (0.45 0.3); stiffness 10000; restLength 0.35; damping 0; }
@@ -52,6 +54,9 @@ public:
     template <class Kernel>
     void computeForces(const FluidFields<Dim>& f, const ParticleSet<Dim>& ps, const CellList<Dim>& cells,
                        const FluidParameters& par);
+    // For bodies with `pretension yes`: sets the lines' rest lengths so that, at the current state, their
+    // tensions (non-negative, least squares) balance the fluid force and the weight. Call after computeForces.
+    void pretension();
     // Places every body particle rigidly: position, velocity and acceleration.
     void place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps) const;
 
@@ -75,6 +80,7 @@ private:
         std::string region;
         double radius = 0;  // farthest particle from the centre
         std::size_t particles = 0;
+        bool pretension = false;
     };
     void updateAccelerations(Body& b) const;
 
