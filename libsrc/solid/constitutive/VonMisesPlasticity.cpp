@@ -1,0 +1,104 @@
+#include "solid/constitutive/VonMisesPlasticity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace op {
+
+namespace {
+
+// Marcal's m: the part of a trial increment (q_n -> q_trial) that lies beyond the yield stress.
+double marcalFraction(double qOld, double qTrial, double yield) {
+    if (qOld >= yield) return 1.0;
+    return std::clamp((qTrial - yield) / (qTrial - qOld), 0.0, 1.0);
+}
+
+std::unique_ptr<ConstitutiveModel> makeVonMises(const Dictionary& material) {
+    const Dictionary& model = material.subDict("constitutiveModel");
+    const std::string integration = model.getChoice("integration", {"marcalDp", "radialReturn"}, "radialReturn");
+    const ElasticConstants elastic = ElasticConstants::read(material);
+    HardeningCurve hardening = HardeningCurve::read(model, "hardening");
+    if (integration == "marcalDp") return std::make_unique<VonMisesMarcalDp>(elastic, std::move(hardening));
+    return std::make_unique<VonMisesRadialReturn>(elastic, std::move(hardening));
+}
+
+const bool registered = ConstitutiveModelRegistry::add("vonMises", makeVonMises);
+
+}  // namespace
+
+void VonMisesRadialReturn::update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const {
+    const double G = elastic().G;
+    const double qOld = vonMisesStress(state.stress);
+    const Eigen::Matrix3d trial = state.stress + elastic().stressIncrement(strainIncrement);
+    const Eigen::Matrix3d sTrial = deviator(trial);
+    const double qTrial = std::sqrt(1.5 * sTrial.cwiseProduct(sTrial).sum());
+    double ep = state.plasticStrain;
+    const double yield = hardening().yieldStress(ep);
+    if (qTrial <= yield) {
+        state.stress = trial;
+        state.plasticFraction = 0;
+        return;
+    }
+    // Walk the table: inside a segment sigma_y is linear in epsbar_p, so the return is closed form; if the
+    // solution lies past the segment's end, go to the breakpoint and continue on the next segment.
+    double dGamma = 0;
+    for (;;) {
+        const HardeningCurve::Segment& seg = hardening().segment(ep);
+        const double sy = seg.yieldStress + seg.rate * (ep - seg.strainBegin);
+        const double x = (qTrial - 3.0 * G * dGamma - sy) / (3.0 * G + seg.rate);
+        if (ep + x <= seg.strainEnd) {
+            dGamma += x;
+            ep += x;
+            break;
+        }
+        dGamma += seg.strainEnd - ep;
+        ep = seg.strainEnd;
+    }
+    state.stress = (1.0 - 3.0 * G * dGamma / qTrial) * sTrial + trial.trace() / 3.0 * Eigen::Matrix3d::Identity();
+    state.plasticStrain = ep;
+    state.plasticFraction = marcalFraction(qOld, qTrial, yield);
+}
+
+void VonMisesMarcalDp::update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const {
+    const double G = elastic().G;
+    const Eigen::Matrix3d elasticStep = elastic().stressIncrement(strainIncrement);
+    const double qOld = vonMisesStress(state.stress);
+    const double qTrial = vonMisesStress(state.stress + elasticStep);
+    double ep = state.plasticStrain;
+    const double yield = hardening().yieldStress(ep);
+    // Elastic: below the yield surface after the increment, or unloading from it (a : De de <= 0).
+    const bool unloading = qOld > 0 && (deviator(state.stress).cwiseProduct(strainIncrement).sum() <= 0);
+    if (qTrial <= yield || (qOld >= yield && unloading)) {
+        state.stress += elasticStep;
+        state.plasticFraction = 0;
+        return;
+    }
+    const double m = marcalFraction(qOld, qTrial, yield);
+    state.stress += (1.0 - m) * elasticStep;  // the elastic part takes the stress to the yield surface
+    Eigen::Matrix3d remaining = m * strainIncrement;
+    // Plastic part, sigma += (De - Dp) de. For von Mises De a = 2 G a and a^T De a = 3 G, so
+    // Dp de = 2 G a (2 G a : de) / (H' + 3 G) and d epsbar_p = 2 G a : de / (H' + 3 G).
+    // At a breakpoint of the table inside the increment the same Marcal split is made with the new H'.
+    for (int pass = 0; pass < 64; ++pass) {
+        const double q = vonMisesStress(state.stress);
+        if (q <= 0) break;
+        const Eigen::Matrix3d a = 1.5 / q * deviator(state.stress);
+        const HardeningCurve::Segment& seg = hardening().segment(ep);
+        const double projected = 2.0 * G * a.cwiseProduct(remaining).sum();
+        const double dEp = projected / (seg.rate + 3.0 * G);
+        if (dEp <= 0) {
+            state.stress += elastic().stressIncrement(remaining);
+            break;
+        }
+        const double part = ep + dEp > seg.strainEnd ? (seg.strainEnd - ep) / dEp : 1.0;
+        const Eigen::Matrix3d de = part * remaining;
+        state.stress += elastic().stressIncrement(de) - 2.0 * G * a * (part * dEp);
+        ep = part < 1.0 ? seg.strainEnd : ep + dEp;
+        remaining -= de;
+        if (part >= 1.0) break;
+    }
+    state.plasticStrain = ep;
+    state.plasticFraction = m;
+}
+
+}  // namespace op
