@@ -1,0 +1,66 @@
+#pragma once
+// What an updated-Lagrangian SPH solid run holds: particles, materials, constraints and numerical choices.
+//
+// Particle fields (names as written to the .vtp files):
+//   position, velocity, displacement, acceleration, density, mass, stress (symmTensor; 2D plane strain adds stressZZ)
+//   plastic materials only: plasticStrain (equivalent plastic strain), plasticFraction (Marcal's m, 0 elastic)
+//   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1)
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Vector.hpp"
+#include "particles/ParticleSet.hpp"
+#include "particles/neighbours/PeriodicBox.hpp"
+#include "solid/constitutive/ConstitutiveModel.hpp"
+
+namespace op {
+
+struct SolidMaterial {
+    std::string name;
+    double density = 0;  // reference density rho0 [kg/m^3]
+    std::shared_ptr<const ConstitutiveModel> model;
+    double pWaveSpeed() const { return std::sqrt(model->elastic().pWaveModulus() / density); }
+};
+
+// A region moved with a prescribed velocity, piecewise linear in time (constant beyond the ends of the table).
+template <int Dim>
+struct PrescribedVelocity {
+    std::vector<double> times;
+    std::vector<Vec<Dim>> values;
+    Vec<Dim> at(double t) const;
+};
+
+enum class SolidIntegrator { symplectic, forwardEuler };
+
+struct SolidNumerics {
+    std::string kernel = "cubicSpline";
+    double dx = 0, h = 0;
+    double alpha = 1.0, beta = 0.0;  // Monaghan's artificial viscosity
+    SolidIntegrator integrator = SolidIntegrator::symplectic;
+    // Bonet & Lok (1999): grad W -> A_i^-T grad W, A_i = sum_j V_j (x_j - x_i) (x) grad W_ij, which makes the
+    // velocity gradient exact for linear fields; the momentum uses it in the symmetric (conservative) form.
+    bool kernelGradientCorrection = false;
+};
+
+template <int Dim>
+struct SolidScene {
+    ParticleSet<Dim> particles;
+    std::vector<SolidMaterial> materials;
+    std::vector<PrescribedVelocity<Dim>> prescribed;
+    PeriodicBox<Dim> box;  // periodic axes (e.g. a bar in uniaxial strain)
+    SolidNumerics numerics;
+
+    bool anyPlastic() const {
+        for (const auto& m : materials)
+            if (m.model->plastic()) return true;
+        return false;
+    }
+};
+
+// Adds the solver's fields to `particles` (which already hold positions and "volume" and the int field "material";
+// "constraint" and "velocity" are added if missing) and sets mass = rho0 volume, density = rho0.
+template <int Dim>
+void initialiseSolidFields(SolidScene<Dim>& scene);
+
+}  // namespace op
