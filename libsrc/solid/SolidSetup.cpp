@@ -1,0 +1,150 @@
+#include "solid/SolidSetup.hpp"
+
+#include <algorithm>
+
+#include "core/Error.hpp"
+#include "core/dictionary/DimensionSet.hpp"
+#include "particles/kernels/KernelSelection.hpp"
+
+namespace op {
+
+namespace {
+
+Dictionary readRequired(const std::filesystem::path& file, const std::string& what) {
+    if (!std::filesystem::is_regular_file(file))
+        throw InputError("cannot find " + file.string() + " (it holds " + what + ")");
+    return Dictionary::fromFile(file);
+}
+
+}  // namespace
+
+SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir) {
+    SolidCaseDictionaries d;
+    const auto info = caseDir / "constant" / "particles" / "particleInfo";
+    if (!std::filesystem::is_regular_file(info))
+        throw InputError("cannot find " + info.string() + ": run genParticles first");
+    d.particleInfo = Dictionary::fromFile(info);
+    d.solidProperties = readRequired(caseDir / "constant" / "solidProperties", "materials and constraints");
+    d.sphSchemes = readRequired(caseDir / "system" / "sphSchemes", "kernel, artificial viscosity, integrator");
+    return d;
+}
+
+void SolidCaseDictionaries::checkUnused() const {
+    solidProperties.checkUnused();
+    sphSchemes.checkUnused();
+}
+
+template <int Dim>
+SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
+    SolidCaseSetup<Dim> setup;
+    SolidScene<Dim>& scene = setup.scene;
+    const Dictionary& info = dicts.particleInfo;
+    const double dx = info.get<double>("spacing", greaterThan(0));
+    info.markUsed("dimension");
+
+    // Numerics.
+    const Dictionary& sc = dicts.sphSchemes;
+    SolidNumerics& nm = scene.numerics;
+    const Dictionary& kernel = sc.subDict("kernel");
+    nm.kernel = kernel.getChoice("type", kernelNames());
+    nm.dx = dx;
+    nm.h = kernel.get<double>("hdx", between(0.5, 4)) * dx;
+    if (const Dictionary* av = sc.subDictPtr("artificialViscosity")) {
+        nm.alpha = av->getOrDefault<double>("alpha", 1.0, atLeast(0));
+        nm.beta = av->getOrDefault<double>("beta", 0.0, atLeast(0));
+    }
+    nm.integrator = sc.getChoice("integrator", {"forwardEuler", "symplectic"}, "symplectic") == "forwardEuler"
+                        ? SolidIntegrator::forwardEuler
+                        : SolidIntegrator::symplectic;
+    nm.kernelGradientCorrection = sc.getChoice("kernelGradientCorrection", {"bonetLok", "none"}, "none") == "bonetLok";
+
+    // Materials.
+    const Dictionary& sp = dicts.solidProperties;
+    const Dictionary& materials = sp.subDict("materials");
+    std::vector<std::string> materialNames;
+    for (const auto& e : materials.entries()) {
+        if (!e.isDict()) materials.failAt(e.keyword(), "each material is a dictionary { density ...; }");
+        materials.markUsed(e.keyword());
+        const Dictionary& m = e.dict();
+        SolidMaterial mat;
+        mat.name = e.keyword();
+        mat.density = m.getDimensioned("density", dimDensity);
+        if (!(mat.density > 0)) m.failAt("density", "the density must be positive");
+        mat.model = selectConstitutiveModel(m);
+        scene.materials.push_back(std::move(mat));
+        materialNames.push_back(e.keyword());
+    }
+    if (scene.materials.empty()) materials.fail("no materials given");
+
+    // Regions: material by name, constraints by region name.
+    const Dictionary& regions = info.subDict("regions");
+    const Dictionary* constraints = sp.subDictPtr("constraints");
+    std::vector<std::string> regionNames;
+    for (const auto& e : regions.entries()) {
+        regions.markUsed(e.keyword());
+        const Dictionary& r = e.dict();
+        const int index = r.get<int>("index");
+        const std::string material = r.get<std::string>("material");
+        r.markUsed("kind");
+        r.markUsed("count");
+        if (index < 0) r.failAt("index", "negative region index");
+        if (static_cast<std::size_t>(index) >= setup.regionMaterial.size()) {
+            setup.regionMaterial.resize(index + 1, -1);
+            setup.regionConstraint.resize(index + 1, -1);
+        }
+        const auto it = std::find(materialNames.begin(), materialNames.end(), material);
+        if (it == materialNames.end())
+            materials.fail("region '" + e.keyword() + "' has material '" + material +
+                           "', which constant/solidProperties does not define");
+        setup.regionMaterial[index] = static_cast<int>(it - materialNames.begin());
+        regionNames.push_back(e.keyword());
+        if (!constraints || !constraints->found(e.keyword())) continue;
+        const Dictionary& c = constraints->subDict(e.keyword());
+        const std::string type = c.getChoice("type", {"fixed", "prescribedVelocity"});
+        if (type == "fixed") {
+            setup.regionConstraint[index] = 0;
+            continue;
+        }
+        PrescribedVelocity<Dim> pv;
+        pv.times = c.get<std::vector<double>>("times");
+        pv.values = c.get<std::vector<Vec<Dim>>>("values");
+        if (pv.times.empty() || pv.times.size() != pv.values.size())
+            c.failAt("values", "give one velocity per entry of 'times' (" + std::to_string(pv.times.size()) + ")");
+        for (std::size_t k = 1; k < pv.times.size(); ++k)
+            if (!(pv.times[k] > pv.times[k - 1])) c.failAt("times", "the times must increase");
+        scene.prescribed.push_back(std::move(pv));
+        setup.regionConstraint[index] = static_cast<int>(scene.prescribed.size());
+    }
+    if (constraints)
+        for (const auto& e : constraints->entries())
+            if (std::find(regionNames.begin(), regionNames.end(), e.keyword()) == regionNames.end())
+                constraints->failAt(
+                    e.keyword(), "no region of this name in constant/particles/particleInfo; regions: " + [&] {
+                        std::string s;
+                        for (const auto& n : regionNames) s += (s.empty() ? "" : " ") + n;
+                        return s;
+                    }());
+    return setup;
+}
+
+template <int Dim>
+void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles) {
+    const auto& region = particles.intField("region").values;
+    auto& material = particles.addIntField("material").values;
+    auto& constraint = particles.addIntField("constraint", -1).values;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const auto r = static_cast<std::size_t>(region[i]);
+        if (r >= setup.regionMaterial.size() || setup.regionMaterial[r] < 0)
+            throw InputError("particle " + std::to_string(particles.ids()[i]) + " has region " + std::to_string(r) +
+                             ", which constant/particles/particleInfo does not list");
+        material[i] = setup.regionMaterial[r];
+        constraint[i] = setup.regionConstraint[r];
+    }
+}
+
+template SolidCaseSetup<2> readSolidCase<2>(const SolidCaseDictionaries&);
+template SolidCaseSetup<3> readSolidCase<3>(const SolidCaseDictionaries&);
+template void assignRegions<2>(const SolidCaseSetup<2>&, ParticleSet<2>&);
+template void assignRegions<3>(const SolidCaseSetup<3>&, ParticleSet<3>&);
+
+}  // namespace op

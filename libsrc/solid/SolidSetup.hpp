@@ -1,0 +1,38 @@
+#pragma once
+// Reads an sphSolidFoam case:
+//   constant/particles/particleInfo   regions (index, material) as genParticles wrote them
+//   constant/solidProperties          materials { <name> { density; youngsModulus; shearModulus | poissonsRatio;
+//                                                          constitutiveModel { type ...; } } }
+//                                     constraints { <region> { type fixed; } | { type prescribedVelocity;
+//                                                   times (t0 t1 ...); values ((u v [w]) ...); } }
+//   system/sphSchemes                 kernel { type; hdx; }  artificialViscosity { alpha; beta; }
+//                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
+#include <filesystem>
+
+#include "core/dictionary/Dictionary.hpp"
+#include "solid/SolidScene.hpp"
+
+namespace op {
+
+struct SolidCaseDictionaries {
+    Dictionary particleInfo, solidProperties, sphSchemes;
+    static SolidCaseDictionaries read(const std::filesystem::path& caseDir);
+    void checkUnused() const;
+};
+
+// Everything but the particles; also the region index -> (material index, constraint) maps used by assignRegions.
+template <int Dim>
+struct SolidCaseSetup {
+    SolidScene<Dim> scene;              // particles empty
+    std::vector<int> regionMaterial;    // by region index
+    std::vector<int> regionConstraint;  // by region index: -1 free, 0 fixed, k > 0 prescribed velocity k-1
+};
+
+template <int Dim>
+SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts);
+
+// Sets the int fields "material" and "constraint" of particles read from a time folder (int field "region").
+template <int Dim>
+void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles);
+
+}  // namespace op
