@@ -41,6 +41,11 @@ struct SolidNumerics {
     // Bonet & Lok (1999): grad W -> A_i^-T grad W, A_i = sum_j V_j (x_j - x_i) (x) grad W_ij, which makes the
     // velocity gradient exact for linear fields; the momentum uses it in the symmetric (conservative) form.
     bool kernelGradientCorrection = false;
+    // Monaghan's artificial stress against the tensile instability (Gray, Monaghan & Swift 2001): in the principal
+    // frame R = -epsilon sigma / rho^2 for each tensile principal stress, added to the momentum as
+    // sum_j m_j (R_i + R_j) (W_ij / W(dx))^n grad W_ij. epsilon 0 switches it off.
+    double artificialStressEpsilon = 0.0;
+    int artificialStressExponent = 4;
 };
 
 template <int Dim>

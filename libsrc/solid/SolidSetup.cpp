@@ -53,6 +53,10 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
         nm.alpha = av->getOrDefault<double>("alpha", 1.0, atLeast(0));
         nm.beta = av->getOrDefault<double>("beta", 0.0, atLeast(0));
     }
+    if (const Dictionary* as = sc.subDictPtr("artificialStress")) {
+        nm.artificialStressEpsilon = as->getOrDefault<double>("epsilon", 0.3, between(0, 1));
+        nm.artificialStressExponent = as->getOrDefault<int>("n", 4, between(1, 8));
+    }
     nm.integrator = sc.getChoice("integrator", {"forwardEuler", "symplectic"}, "symplectic") == "forwardEuler"
                         ? SolidIntegrator::forwardEuler
                         : SolidIntegrator::symplectic;

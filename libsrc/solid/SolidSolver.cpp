@@ -100,6 +100,19 @@ void SolidSolver<Dim>::computeAcceleration() {
     // sigma/rho^2 and the sound speed once per particle rather than per pair.
     std::vector<Tensor<Dim>> sOverRho2(p.size());
     std::vector<double> c(p.size());
+    const double eps = scene_.numerics.artificialStressEpsilon;
+    const int nExp = scene_.numerics.artificialStressExponent;
+    const double wDx = Kernel::W(scene_.numerics.dx, h);
+    std::vector<Tensor<Dim>> R(eps > 0 ? p.size() : 0);
+    for (std::size_t i = 0; i < R.size(); ++i) {
+        const Tensor<Dim> sigma = stress.get(i).template topLeftCorner<Dim, Dim>();
+        Eigen::SelfAdjointEigenSolver<Tensor<Dim>> principal;
+        principal.computeDirect(sigma);  // closed form for 2x2 and 3x3
+        Vec<Dim> r = Vec<Dim>::Zero();
+        for (int d = 0; d < Dim; ++d)
+            if (principal.eigenvalues()[d] > 0) r[d] = -eps * principal.eigenvalues()[d] / (rho(i) * rho(i));
+        R[i] = principal.eigenvectors() * r.asDiagonal() * principal.eigenvectors().transpose();
+    }
     for (std::size_t i = 0; i < p.size(); ++i) {
         // sigma_i / rho_i^2 times the correction: (sigma_i B_i + sigma_j B_j) grad W stays antisymmetric in i, j.
         sOverRho2[i] = stress.get(i).template topLeftCorner<Dim, Dim>() * correction_[i] / (rho(i) * rho(i));
@@ -114,6 +127,7 @@ void SolidSolver<Dim>::computeAcceleration() {
         cells_.forEachNeighbour(i, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
             const Vec<Dim> gradW = rij * Kernel::gradFactor(std::sqrt(r2), h);
             Vec<Dim> f = (sOverRho2[i] + sOverRho2[j]) * gradW;
+            if (eps > 0) f += std::pow(Kernel::W(std::sqrt(r2), h) / wDx, nExp) * (R[i] + R[j]) * gradW;
             const double vr = (ui - vecAt<Dim>(u, j)).dot(rij);
             if (vr < 0 && (alpha > 0 || beta > 0)) {
                 const double mu = h * vr / (r2 + 0.01 * h * h);
@@ -268,7 +282,10 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
     const auto& nm = scene_.numerics;
     os << "Solid: " << particleCount() << " particles, " << Dim << "D" << (Dim == 2 ? " (plane strain)" : "")
        << ", kernel " << nm.kernel << ", h = " << nm.h << " m, artificial viscosity alpha " << nm.alpha << " beta "
-       << nm.beta << (nm.kernelGradientCorrection ? ", Bonet-Lok kernel-gradient correction" : "") << ", integrator "
+       << nm.beta
+       << (nm.artificialStressEpsilon > 0 ? ", artificial stress epsilon " + std::to_string(nm.artificialStressEpsilon)
+                                          : std::string())
+       << (nm.kernelGradientCorrection ? ", Bonet-Lok kernel-gradient correction" : "") << ", integrator "
        << (nm.integrator == SolidIntegrator::symplectic ? "symplectic" : "forwardEuler") << "\n";
     for (const auto& m : scene_.materials)
         os << "  material " << m.name << ": " << m.model->name() << ", rho0 " << m.density << ", E "

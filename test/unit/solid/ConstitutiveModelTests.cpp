@@ -97,7 +97,7 @@ TEST_CASE("linear elastic: uniaxial stress slope E, lateral contraction nu, no p
     CHECK(aluminium().nu == Approx(68.0 / (2 * 26.2) - 1).epsilon(1e-14));
 }
 
-TEST_CASE("radial return stays on the yield surface under non-proportional loading; the Dp method drifts",
+TEST_CASE("radial return stays on the yield surface under non-proportional loading, the Dp method drifts",
           "[solid][constitutive]") {
     // Tension into the plastic range, then shear at fixed axial strain: the flow direction turns. Radial return
     // solves the consistency condition exactly; the Dp tangent (forward Euler of the flow rule) drifts off it.

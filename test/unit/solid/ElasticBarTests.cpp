@@ -172,7 +172,7 @@ TEST_CASE("elastic bar (2D plane strain), symplectic: oscillates about its rest 
     checkBar<2>({Ends::periodic, 40}, 0.01);
 }
 
-TEST_CASE("elastic bar (3D), symplectic, Bonet-Lok correction: T = L/c_p within 1 %; without it 1.6 % long",
+TEST_CASE("elastic bar (3D), symplectic, Bonet-Lok correction: T = L/c_p within 1 %, without it 1.6 % long",
           "[solid][sph]") {
     // On the cubic spline's lattice at h = 1.3 dx the 3D gradient sum is 0.9935 instead of 1; it enters the
     // stiffness twice (strain rate and momentum), so the plain period is too long. The correction makes it exact.
@@ -188,7 +188,7 @@ TEST_CASE("elastic bar (2D), the seed's forward Euler with artificial viscosity,
     checkBar<2>({Ends::periodic, 40, SolidIntegrator::forwardEuler, 1.0, 0.05}, 0.01);
 }
 
-TEST_CASE("clamped elastic bar (2D): first mode about the rest length; period error falls with resolution",
+TEST_CASE("clamped elastic bar (2D): first mode about the rest length, period error falls with resolution",
           "[solid][sph]") {
     const double c = std::sqrt(test::aluminium().pWaveModulus() / rho0);
     const double T = 2 * L / c;

@@ -23,7 +23,7 @@ TEST_CASE("hardening table: yield stress is continuous and reaches each row's st
     CHECK(&h.segment(e1) == &h.segments()[1]);  // at a breakpoint the new segment applies
 }
 
-TEST_CASE("solidProperties: models selected by name; bad tables and constants name the key", "[solid][constitutive]") {
+TEST_CASE("solidProperties: models selected by name, bad tables and constants name the key", "[solid][constitutive]") {
     auto material = [](const std::string& model,
                        const std::string& elastic = "youngsModulus 68e9; shearModulus 26.2e9;") {
         return Dictionary::fromString("aluminium { density 2710; " + elastic + " constitutiveModel { " + model + " } }",
