@@ -6,6 +6,7 @@
 
 #include "core/Error.hpp"
 #include "particles/kernels/KernelSelection.hpp"
+#include "solid/JaumannRate.hpp"
 #include "solid/StressField.hpp"
 
 namespace op {
@@ -158,8 +159,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
         const Eigen::Matrix3d W = 0.5 * (L - L.transpose());
         const ConstitutiveModel& model = *scene_.materials[static_cast<std::size_t>(material[i])].model;
         MaterialState s;
-        s.stress = stress.get(i);
-        s.stress += dt * (W * s.stress - s.stress * W);  // Jaumann: the stress turns with the material
+        s.stress = jaumannRotated(stress.get(i), W, dt);
         if (model.plastic()) s.plasticStrain = (*plasticStrain)(i);
         model.update(D * dt, s);
         stress.set(i, s.stress);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "StrainPaths.hpp"
+#include "solid/JaumannRate.hpp"
 #include "solid/constitutive/LinearElastic.hpp"
 #include "solid/constitutive/VonMisesPlasticity.hpp"
 
@@ -133,4 +134,21 @@ TEST_CASE("radial return: an increment crossing several breakpoints lands exactl
     const auto path = driveUniaxialStrain(*model, eps);
     for (const auto& p : path)
         CHECK(p.stress == Approx(uniaxialStrainAnalytic(rows, el, p.strain, p.strain)).epsilon(1e-9).margin(1.0));
+}
+
+TEST_CASE("Jaumann rate: a rigid rotation turns a uniaxial stress with the material", "[solid][constitutive]") {
+    // u = omega x (-y, x): L = [[0, -omega], [omega, 0]] = W, D = 0. After t the stress must be R(omega t) s0 R^T.
+    const double omega = 1000.0, dt = 1e-7, s = 100e6;
+    Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+    W(0, 1) = -omega;
+    W(1, 0) = omega;
+    Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();
+    sigma(0, 0) = s;
+    const int n = 5000;  // 0.5 rad
+    for (int k = 0; k < n; ++k) sigma = jaumannRotated(sigma, W, dt);
+    const double theta = omega * dt * n;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d expected = R * (Eigen::Vector3d(s, 0, 0)).asDiagonal() * R.transpose();
+    CHECK((sigma - expected).norm() < 1e-3 * s);
+    CHECK(sigma(0, 1) > 0.4 * s);  // turned anticlockwise, as the material
 }
