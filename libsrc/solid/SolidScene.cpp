@@ -20,11 +20,13 @@ void initialiseSolidFields(SolidScene<Dim>& scene) {
     p.addField("velocity", FieldType::vector);
     p.addField("displacement", FieldType::vector);
     p.addField("acceleration", FieldType::vector);
+    p.addField("constraintForce", FieldType::vector);
     p.addField("stress", FieldType::symmTensor);
     if constexpr (Dim == 2) p.addField("stressZZ", FieldType::scalar);
     if (scene.anyPlastic()) {
         p.addField("plasticStrain", FieldType::scalar);
         p.addField("plasticFraction", FieldType::scalar);
+        p.addField("vonMises", FieldType::scalar);
     }
     const bool fresh = p.findField("density") == nullptr;
     p.addField("density", FieldType::scalar);

@@ -3,7 +3,10 @@
 //
 // Particle fields (names as written to the .vtp files):
 //   position, velocity, displacement, acceleration, density, mass, stress (symmTensor; 2D plane strain adds stressZZ)
-//   plastic materials only: plasticStrain (equivalent plastic strain), plasticFraction (Marcal's m, 0 elastic)
+//   plastic materials only: plasticStrain (equivalent plastic strain), plasticFraction (Marcal's m, 0 elastic),
+//                           vonMises (equivalent stress)
+//   constraintForce: on clamped and prescribed particles, the force the rest of the body exerts on them
+//                    (m_i times the acceleration the momentum equation gives before the constraint overrides it)
 //   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1)
 #include <memory>
 #include <string>
@@ -53,7 +56,8 @@ struct SolidScene {
     ParticleSet<Dim> particles;
     std::vector<SolidMaterial> materials;
     std::vector<PrescribedVelocity<Dim>> prescribed;
-    PeriodicBox<Dim> box;  // periodic axes (e.g. a bar in uniaxial strain)
+    PeriodicBox<Dim> box;                  // periodic axes (e.g. a bar in uniaxial strain)
+    std::vector<std::string> regionNames;  // by the int field "region"
     SolidNumerics numerics;
 
     bool anyPlastic() const {

@@ -101,6 +101,8 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
             materials.fail("region '" + e.keyword() + "' has material '" + material +
                            "', which constant/solidProperties does not define");
         setup.regionMaterial[index] = static_cast<int>(it - materialNames.begin());
+        if (static_cast<std::size_t>(index) >= scene.regionNames.size()) scene.regionNames.resize(index + 1);
+        scene.regionNames[index] = e.keyword();
         regionNames.push_back(e.keyword());
         if (!constraints || !constraints->found(e.keyword())) continue;
         const Dictionary& c = constraints->subDict(e.keyword());

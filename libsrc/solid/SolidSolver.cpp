@@ -94,6 +94,8 @@ void SolidSolver<Dim>::computeAcceleration() {
     const Field& rho = p.field("density");
     const Field& m = p.field("mass");
     Field& a = p.field("acceleration");
+    Field& reaction = p.field("constraintForce");
+    const auto& constraint = p.intField("constraint").values;
     const auto& material = p.intField("material").values;
     const StressField<Dim> stress = StressField<Dim>::bind(p);
     const double h = scene_.numerics.h, alpha = scene_.numerics.alpha, beta = scene_.numerics.beta;
@@ -138,6 +140,8 @@ void SolidSolver<Dim>::computeAcceleration() {
             ai += m(j) * f;
         });
         for (int d = 0; d < Dim; ++d) a(i, d) = ai[d];
+        if (constraint[i] >= 0)
+            for (int d = 0; d < Dim; ++d) reaction(i, d) = m(i) * ai[d];
     }
     accelerationValid_ = true;
 }
@@ -150,6 +154,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
     const StressField<Dim> stress = StressField<Dim>::bind(p);
     Field* plasticStrain = p.findField("plasticStrain");
     Field* plasticFraction = p.findField("plasticFraction");
+    Field* vonMises = p.findField("vonMises");
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
@@ -166,6 +171,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
         if (model.plastic()) {
             (*plasticStrain)(i) = s.plasticStrain;
             (*plasticFraction)(i) = s.plasticFraction;
+            (*vonMises)(i) = vonMisesStress(s.stress);
         }
         rho(i) *= 1.0 - dt * L.trace();
     }
@@ -292,8 +298,9 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
            << m.model->elastic().E << ", G " << m.model->elastic().G << ", P-wave speed " << m.pWaveSpeed() << " m/s\n";
     os << "  passes: velocity gradient, Jaumann rotation + " << (scene_.anyPlastic() ? "plastic" : "elastic")
        << " stress update, continuity, momentum" << (nm.alpha > 0 || nm.beta > 0 ? " with artificial viscosity" : "")
-       << "; fields: velocity displacement acceleration density mass stress" << (Dim == 2 ? " stressZZ" : "")
-       << (scene_.anyPlastic() ? " plasticStrain plasticFraction" : "") << "\n";
+       << "; fields: velocity displacement acceleration constraintForce density mass stress"
+       << (Dim == 2 ? " stressZZ" : "") << (scene_.anyPlastic() ? " plasticStrain plasticFraction vonMises" : "")
+       << "\n";
 }
 
 template class SolidSolver<2>;
