@@ -135,9 +135,12 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
 
 template <int Dim>
 void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles) {
+    // Add both fields before taking references: addIntField may reallocate the list of int fields.
+    particles.addIntField("material");
+    particles.addIntField("constraint", -1);
     const auto& region = particles.intField("region").values;
-    auto& material = particles.addIntField("material").values;
-    auto& constraint = particles.addIntField("constraint", -1).values;
+    auto& material = particles.intField("material").values;
+    auto& constraint = particles.intField("constraint").values;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const auto r = static_cast<std::size_t>(region[i]);
         if (r >= setup.regionMaterial.size() || setup.regionMaterial[r] < 0)
