@@ -2,3 +2,6 @@
 add_executable(neighbourSearchBenchmark neighbourSearchBenchmark.cpp)
 target_link_libraries(neighbourSearchBenchmark PRIVATE op_core op_particles)
 install(TARGETS neighbourSearchBenchmark RUNTIME DESTINATION ${OP_INSTALL_BIN})
+
+add_executable(vortexSummationBenchmark vortexSummationBenchmark.cpp)
+target_link_libraries(vortexSummationBenchmark PRIVATE op_core op_vortex)

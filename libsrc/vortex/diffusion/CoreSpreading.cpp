@@ -1,0 +1,42 @@
+#include "vortex/diffusion/CoreSpreading.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace op::vortex {
+
+static const bool registeredSpreading = DiffusionRegistry::add<CoreSpreading>("coreSpreading");
+static const bool registeredNone = DiffusionRegistry::add<NoDiffusion>("none");
+
+std::unique_ptr<Diffusion> selectDiffusion(const Dictionary& dict) {
+    return DiffusionRegistry::select(dict, "type", dict);
+}
+
+CoreSpreading::CoreSpreading(const Dictionary& dict)
+    : CoreSpreading(dict.getOrDefault<double>("maxCore", 0.0, atLeast(0.0))) {}
+
+CoreSpreading::CoreSpreading(double maxCore) : maxCore_(maxCore) {}
+
+void CoreSpreading::diffuse(VortexBlobs& blobs, double nu, double dt) const {
+    for (double& sigma : blobs.core) sigma = std::sqrt(sigma * sigma + 4.0 * nu * dt);
+    if (maxCore_ <= 0.0) return;
+    // second moment of a blob: Gamma sigma^2; of the children: Gamma (sigma_c^2 + (4/5) ring^2)
+    const std::size_t n = blobs.size();
+    constexpr int satellites = 4;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double sigma = blobs.core[i];
+        if (sigma <= maxCore_) continue;
+        const double childCore = 0.5 * sigma;
+        const double ring = std::sqrt((sigma * sigma - childCore * childCore) * 5.0 / 4.0);
+        const double gamma = blobs.circulation[i] / (satellites + 1);
+        const Vec2 centre = blobs.position[i];
+        blobs.circulation[i] = gamma;
+        blobs.core[i] = childCore;
+        for (int s = 0; s < satellites; ++s) {
+            const double angle = 2.0 * std::numbers::pi * s / satellites;
+            blobs.add(centre + ring * Vec2(std::cos(angle), std::sin(angle)), gamma, childCore);
+        }
+    }
+}
+
+}  // namespace op::vortex
