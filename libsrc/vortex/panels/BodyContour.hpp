@@ -13,11 +13,18 @@ namespace op::vortex {
 
 enum class PanelRole { face, end, curved };
 
+// A sharp edge: where it is, the direction a separating shear layer leaves in, and the face panel that runs into
+// it (counter-clockwise) and the one that runs out of it.
+struct Corner {
+    Vec2 point, outward;
+    int arriving = -1, leaving = -1;
+};
+
 struct BodyContour {
     std::vector<Panel> panels;
     std::vector<PanelRole> roles;
-    std::vector<Vec2> corners;  // sharp edges where a shear layer separates (empty for a smooth body)
-    double area = 0.0;          // enclosed area (the body's displaced volume per unit span)
+    std::vector<Corner> corners;  // sharp edges where a shear layer separates (empty for a smooth body)
+    double area = 0.0;            // enclosed area (the body's displaced volume per unit span)
     std::string description;
 };
 

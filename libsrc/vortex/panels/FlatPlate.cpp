@@ -42,7 +42,8 @@ BodyContour FlatPlate::contour() const {
     addEnd(a, -e, e);    // right end, upward
     addFace(a, -a, e);   // top, right to left
     addEnd(-a, e, -e);   // left end, downward
-    c.corners = {Vec2(a, 0.0), Vec2(-a, 0.0)};
+    const int n = facePanels_, m = endPanels_;
+    c.corners = {{Vec2(a, 0.0), Vec2(1.0, 0.0), n - 1, n + m}, {Vec2(-a, 0.0), Vec2(-1.0, 0.0), 2 * n + m - 1, 0}};
     c.area = width_ * thickness_;
     std::ostringstream d;
     d << "flat plate " << width_ << " x " << thickness_ << ", " << c.panels.size() << " panels";

@@ -1,0 +1,72 @@
+#include "vortex/creation/VorticityCreation.hpp"
+
+#include <cmath>
+
+namespace op::vortex {
+
+static const bool registeredNone = VorticityCreationRegistry::add<NoVorticityCreation>("none");
+static const bool registeredFaces = VorticityCreationRegistry::add(
+    "faceSheet", [](const Dictionary& dict) { return std::make_unique<FaceVortexSheet>(dict, false); });
+static const bool registeredCorners = VorticityCreationRegistry::add(
+    "faceSheetAndCorners", [](const Dictionary& dict) { return std::make_unique<FaceVortexSheet>(dict, true); });
+
+std::unique_ptr<VorticityCreation> selectVorticityCreation(const Dictionary& dict) {
+    return VorticityCreationRegistry::select(dict, "type", dict);
+}
+
+FaceVortexSheet::FaceVortexSheet(const Dictionary& dict, bool shedAtCorners)
+    : FaceVortexSheet(shedAtCorners,
+                      shedAtCorners ? dict.getOrDefault<double>("cornerOffset", 1.0, greaterThan(0.0)) : 1.0) {}
+
+FaceVortexSheet::FaceVortexSheet(bool shedAtCorners, double cornerOffset)
+    : shedAtCorners_(shedAtCorners), cornerOffset_(cornerOffset) {}
+
+CreationReport FaceVortexSheet::create(const CreationContext& c, VortexBlobs& blobs) const {
+    const auto& panels = c.contour.panels;
+    const int n = static_cast<int>(panels.size());
+    const double before = blobs.totalCirculation();
+    CreationReport report;
+
+    // The sheet gamma = slip on the faces (positive counter-clockwise: the jump from wall to outer flow).
+    std::vector<double> strength(n, 0.0);
+    double faceLength = 0.0;
+    for (int j = 0; j < n; ++j)
+        if (c.contour.roles[j] == PanelRole::face || c.contour.roles[j] == PanelRole::curved) {
+            strength[j] = c.slip[j] * panels[j].length();
+            faceLength += panels[j].length();
+        }
+    if (faceLength == 0.0) return report;
+
+    // Corner shedding: the shear layer arriving at an edge carries circulation at the rate u_s |u_s| / 2.
+    std::vector<std::pair<Vec2, double>> cornerBlobs;
+    if (shedAtCorners_) {
+        for (const Corner& corner : c.contour.corners) {
+            double flux = 0.0;
+            if (c.slip[corner.arriving] > 0.0) flux += 0.5 * c.slip[corner.arriving] * c.slip[corner.arriving];
+            if (c.slip[corner.leaving] < 0.0) flux -= 0.5 * c.slip[corner.leaving] * c.slip[corner.leaving];
+            if (flux == 0.0) continue;
+            const Vec2 x = c.bodyPosition + corner.point + cornerOffset_ * c.core * corner.outward;
+            cornerBlobs.push_back({x, flux * c.dt});
+            report.cornerCirculation += flux * c.dt;
+        }
+    }
+
+    // Kelvin: the new circulation must cancel what is already in the flow, exactly.
+    double created = report.cornerCirculation;
+    for (double s : strength) created += s;
+    const double residual = created + before;
+    report.kelvinCorrection = residual;
+    for (int j = 0; j < n; ++j) {
+        if (c.contour.roles[j] == PanelRole::end) continue;
+        const double gamma = strength[j] - residual * panels[j].length() / faceLength;
+        blobs.add(c.bodyPosition + panels[j].midpoint() + c.releaseHeight * panels[j].normal(), gamma, c.core);
+        report.released += gamma;
+    }
+    for (const auto& [x, gamma] : cornerBlobs) {
+        blobs.add(x, gamma, c.core);
+        report.released += gamma;
+    }
+    return report;
+}
+
+}  // namespace op::vortex

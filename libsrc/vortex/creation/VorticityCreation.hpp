@@ -1,0 +1,68 @@
+#pragma once
+// How vorticity enters the flow at the body, selected by name (the seed study's three cases):
+//   none                 Case 1: inviscid, the slip stays (a bound vortex sheet, never released);
+//   faceSheet            Case 2: on the flat faces the sheet gamma = slip is released each step as blobs;
+//   faceSheetAndCorners  Case 3: as Case 2, plus shear-layer shedding at the sharp corners.
+// Kelvin: whatever is released, the total circulation of the blobs is kept at zero to round-off, the
+// discretisation's residual being spread over the releasing panels (it is reported, and tested small).
+#include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/selection/Registry.hpp"
+#include "vortex/blobs/VortexBlobs.hpp"
+#include "vortex/panels/BodyContour.hpp"
+
+namespace op::vortex {
+
+// What a creation model sees at one step: the contour in its own frame, where the body is, the slip velocity
+// (u - U_b) . t on each panel, the step, the nascent blob core and release height.
+struct CreationContext {
+    const BodyContour& contour;
+    Vec2 bodyPosition;
+    const Eigen::VectorXd& slip;
+    double dt;
+    double core;
+    double releaseHeight;
+};
+
+struct CreationReport {
+    double released = 0.0;           // circulation put into new blobs this step
+    double kelvinCorrection = 0.0;   // circulation removed to keep the total zero (discretisation residual)
+    double cornerCirculation = 0.0;  // part of `released` shed at the corners
+};
+
+class VorticityCreation {
+public:
+    virtual ~VorticityCreation() = default;
+    // Appends the new blobs; the blobs' total circulation is zero afterwards if it was before.
+    virtual CreationReport create(const CreationContext& context, VortexBlobs& blobs) const = 0;
+    virtual bool releases() const = 0;
+};
+
+using VorticityCreationRegistry = Registry<VorticityCreation, const Dictionary&>;
+std::unique_ptr<VorticityCreation> selectVorticityCreation(const Dictionary& dict);
+
+class NoVorticityCreation : public VorticityCreation {
+public:
+    explicit NoVorticityCreation(const Dictionary&) {}
+    NoVorticityCreation() = default;
+    CreationReport create(const CreationContext&, VortexBlobs&) const override { return {}; }
+    bool releases() const override { return false; }
+};
+
+// Cases 2 and 3.
+class FaceVortexSheet : public VorticityCreation {
+public:
+    FaceVortexSheet(const Dictionary& dict, bool shedAtCorners);
+    explicit FaceVortexSheet(bool shedAtCorners, double cornerOffset = 1.0);
+    CreationReport create(const CreationContext& context, VortexBlobs& blobs) const override;
+    bool releases() const override { return true; }
+
+private:
+    bool shedAtCorners_;
+    double cornerOffset_;  // distance of the nascent corner blob from the edge, in nascent cores
+};
+
+}  // namespace op::vortex

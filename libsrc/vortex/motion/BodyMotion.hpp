@@ -1,0 +1,38 @@
+#pragma once
+// Prescribed rigid motion of the body centre (translation only), selected by name: `heave` or `sway`,
+//   x_c(t) = x_0 + A sin(omega t) r(t) e,   r(t) = (1 - cos(pi t / T_ramp)) / 2 for t < T_ramp, else 1,
+// with e vertical (heave, x_0 = (0, -h)) or horizontal (sway). The smooth ramp avoids an impulsive start.
+#include <memory>
+
+#include "core/Vector.hpp"
+#include "core/selection/Registry.hpp"
+
+namespace op::vortex {
+
+class BodyMotion {
+public:
+    virtual ~BodyMotion() = default;
+    virtual Vec2 position(double t) const = 0;
+    virtual Vec2 velocity(double t) const = 0;
+    virtual Vec2 acceleration(double t) const = 0;
+    virtual double period() const = 0;
+};
+
+using BodyMotionRegistry = Registry<BodyMotion, const Dictionary&>;
+std::unique_ptr<BodyMotion> selectBodyMotion(const Dictionary& dict);
+
+// Harmonic oscillation along a fixed direction with a cosine ramp.
+class HarmonicMotion : public BodyMotion {
+public:
+    HarmonicMotion(const Vec2& centre, const Vec2& direction, double amplitude, double period, double rampTime);
+    Vec2 position(double t) const override;
+    Vec2 velocity(double t) const override;
+    Vec2 acceleration(double t) const override;
+    double period() const override { return period_; }
+
+private:
+    Vec2 centre_, direction_;
+    double amplitude_, period_, rampTime_;
+};
+
+}  // namespace op::vortex
