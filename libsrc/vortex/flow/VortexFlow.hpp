@@ -44,6 +44,7 @@ public:
     VortexBlobs& blobs() { return blobs_; }
     const PotentialSolver& potential() const { return solver_; }
     const BodyMotion& motion() const { return *motion_; }
+    const VortexFlowParameters& parameters() const { return parameters_; }
     Vec2 bodyPosition() const { return motion_->position(time_); }
     // Boundary solution at the start of the last step (slip = the bound sheet before release).
     const BoundaryState& boundary() const { return boundary_; }

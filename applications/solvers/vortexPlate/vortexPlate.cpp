@@ -1,0 +1,81 @@
+// vortexPlate: 2D vortex method for a rigid plate in forced motion (the seed study's Cases 1, 2 and 3), in
+// unbounded fluid so far (the free surface is the next step).
+//
+//   read the case: controlDict, constant/fluidProperties, constant/bodyProperties, system/vortexSchemes
+//   while t < endTime:
+//       solve the panel potential; release the bound sheet as blobs (Case 2, 3); convect (Heun); diffuse
+//       force from the impulse of all vorticity -> postProcessing/forces/<startTime>/force.dat
+//       write vortex elements and panels at write times
+#include <cmath>
+#include <iostream>
+
+#include "core/app/CommandLine.hpp"
+#include "core/app/Log.hpp"
+#include "core/app/RunGuarded.hpp"
+#include "core/time/Time.hpp"
+#include "functionObjects/OutputFile.hpp"
+#include "vortex/case/VortexCase.hpp"
+#include "vortex/case/VortexOutput.hpp"
+
+namespace {
+
+int run(int argc, char** argv) {
+    op::CommandLine cmd("vortexPlate", "2D vortex method for a plate in forced motion (Cases 1, 2 and 3).");
+    if (!cmd.parse(argc, argv)) return 0;
+    op::printBanner(std::cout, cmd);
+    op::Time time(cmd.caseDir());
+    if (time.startTime() != 0.0)
+        throw op::InputError(
+            time.controlDictPath().string() +
+            ": vortexPlate starts from rest at time 0 (restart from a time folder is not supported yet)");
+    op::vortex::VortexCase vortexCase = op::vortex::readVortexCase(cmd.caseDir(), time.value());
+    op::vortex::VortexFlow& flow = *vortexCase.flow;
+    std::cout << vortexCase.summary;
+    const Eigen::Matrix2d addedMass = flow.potential().addedMass(flow.parameters().rho);
+    std::cout << "Potential-flow added mass per unit span: a11 " << addedMass(0, 0) << " kg/m, a33 " << addedMass(1, 1)
+              << " kg/m\n";
+    const auto& controls = time.controls();
+    if (controls.adjustTimeStep)
+        throw op::InputError(time.controlDictPath().string() +
+                             ": key 'adjustTimeStep': vortexPlate uses the fixed deltaT");
+    if (cmd.dryRun()) {
+        std::cout << "\nDry run: every dictionary read and checked; nothing written\n\nEnd\n";
+        return 0;
+    }
+    op::vortex::VortexOutput output(time);
+    op::OutputFile forces(cmd.caseDir(), "forces", time.startTimeName(), "force.dat",
+                          "# time Fx Fz [N/m] body_x body_z U_x U_z a_x a_z elements totalCirculation "
+                          "sumAbsCirculation sheetCirculation kelvinCorrection");
+
+    std::cout << "\nStarting time loop\n\n";
+    op::RunMonitor monitor(std::cout, time.startTime(), time.endTime());
+    while (time.run()) {
+        time.setDeltaT(controls.deltaT);
+        ++time;
+        monitor.timeStep(time.value(), time.deltaT(), false);
+        flow.step(time.deltaT());
+        if (time.timeIndex() > 1) {
+            const double t = flow.forceTime();
+            const op::Vec2 F = flow.force(), x = flow.motion().position(t), U = flow.motion().velocity(t),
+                           a = flow.motion().acceleration(t);
+            if (!std::isfinite(F.x()) || !std::isfinite(F.y()))
+                throw op::FatalError("vortexPlate: the force is not finite at time " + std::to_string(t) +
+                                     "; reduce deltaT");
+            double sumAbs = 0.0;
+            for (double g : flow.blobs().circulation) sumAbs += std::abs(g);
+            forces.row(t, F.x(), F.y(), x.x(), x.y(), U.x(), U.y(), a.x(), a.y(), flow.blobs().size(),
+                       flow.blobs().totalCirculation(), sumAbs, flow.sheetCirculation(),
+                       flow.lastCreation().kelvinCorrection);
+        }
+        if (time.writeTime()) output.write(time, flow);
+        monitor.endStep(time.value(), flow.blobs().size(), time.elapsedCpuTime(), time.elapsedClockTime());
+    }
+    monitor.end();
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return op::runGuarded([&] { return run(argc, argv); });
+}

@@ -1,0 +1,59 @@
+#include "vortex/case/VortexCase.hpp"
+
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "vortex/diffusion/Diffusion.hpp"
+
+namespace op::vortex {
+
+namespace {
+
+Dictionary readFile(const std::filesystem::path& file) {
+    if (!std::filesystem::exists(file)) throw InputError(file.string() + ": file not found");
+    return Dictionary::fromFile(file);
+}
+
+}  // namespace
+
+VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime) {
+    const Dictionary fluid = readFile(caseDir / "constant" / "fluidProperties");
+    const Dictionary body = readFile(caseDir / "constant" / "bodyProperties");
+    const Dictionary schemes = readFile(caseDir / "system" / "vortexSchemes");
+
+    VortexFlowParameters p;
+    p.rho = fluid.getDimensioned("rho", DimensionSet(1, -3, 0, 0, 0, 0, 0));
+    p.nu = fluid.getDimensioned("nu", DimensionSet(0, 2, -1, 0, 0, 0, 0));
+    if (!(p.rho > 0.0)) fluid.failAt("rho", "must be > 0");
+    if (p.nu < 0.0) fluid.failAt("nu", "must be >= 0");
+
+    auto shape = selectBodyShape(body.subDict("body"));
+    auto motion = selectBodyMotion(body.subDict("motion"));
+    auto summation = selectVelocitySummation(schemes.subDict("summation"));
+    auto creation = selectVorticityCreation(schemes.subDict("vorticityCreation"));
+    auto diffusion = selectDiffusion(schemes.subDict("diffusion"));
+    p.core = schemes.get<double>("nascentCore", greaterThan(0.0));
+    p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
+    // Only unbounded fluid so far; the linear free surface is the next step of issue 5.
+    schemes.subDict("freeSurface").getChoice("type", {"none"});
+
+    fluid.checkUnused();
+    body.checkUnused();
+    schemes.checkUnused();
+
+    BodyContour contour = shape->contour();
+    std::ostringstream s;
+    s << "Body: " << contour.description << "\n"
+      << "Vorticity creation: " << schemes.subDict("vorticityCreation").get<std::string>("type")
+      << ", diffusion: " << schemes.subDict("diffusion").get<std::string>("type")
+      << ", summation: " << schemes.subDict("summation").get<std::string>("type") << "\n"
+      << "rho " << p.rho << " kg/m^3, nu " << p.nu << " m^2/s, nascent core " << p.core << " m, release height "
+      << p.releaseHeight << " m, motion period " << motion->period() << " s\n";
+    VortexCase c;
+    c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
+                                          std::move(creation), std::move(diffusion), p, startTime);
+    c.summary = s.str();
+    return c;
+}
+
+}  // namespace op::vortex

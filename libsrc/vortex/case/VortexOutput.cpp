@@ -1,0 +1,69 @@
+#include "vortex/case/VortexOutput.hpp"
+
+#include <numbers>
+
+#include "io/AtomicFile.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace op::vortex {
+
+VortexOutput::VortexOutput(const Time& time)
+    : caseDir_(time.caseDir()),
+      format_(time.controls().binary ? VtpFormat::binary : VtpFormat::ascii),
+      elements_(caseDir_ / "vortexElements.vtp.series"),
+      panels_(caseDir_ / "panels.vtp.series") {}
+
+void VortexOutput::write(const Time& time, const VortexFlow& flow) {
+    const VortexBlobs& blobs = flow.blobs();
+    ParticleSet<2> elements;
+    elements.addField("circulation", FieldType::scalar);
+    elements.addField("core", FieldType::scalar);
+    elements.addField("vorticity", FieldType::scalar);
+    elements.resize(blobs.size());
+    for (std::size_t k = 0; k < blobs.size(); ++k) {
+        elements.setPosition(k, blobs.position[k]);
+        elements.ids()[k] = static_cast<std::int64_t>(k);
+        elements.field("circulation")(k) = blobs.circulation[k];
+        elements.field("core")(k) = blobs.core[k];
+        elements.field("vorticity")(k) = blobs.circulation[k] / (std::numbers::pi * blobs.core[k] * blobs.core[k]);
+    }
+
+    const auto& contour = flow.potential().contour();
+    const BoundaryState& b = flow.boundary();
+    const Vec2 xb = flow.bodyPosition();
+    ParticleSet<2> panels;
+    panels.addField("slip", FieldType::scalar);
+    panels.addField("phi", FieldType::scalar);
+    panels.addField("normal", FieldType::vector);
+    panels.addField("length", FieldType::scalar);
+    panels.resize(contour.panels.size());
+    const bool haveBoundary = b.slip.size() == static_cast<long>(contour.panels.size());
+    for (std::size_t j = 0; j < contour.panels.size(); ++j) {
+        panels.setPosition(j, xb + contour.panels[j].midpoint());
+        panels.kinds()[j] = static_cast<std::uint8_t>(ParticleKind::wall);
+        panels.ids()[j] = static_cast<std::int64_t>(j);
+        panels.field("slip")(j) = haveBoundary ? b.slip[j] : 0.0;
+        panels.field("phi")(j) = haveBoundary ? b.phi[j] : 0.0;
+        panels.field("normal")(j, 0) = contour.panels[j].normal().x();
+        panels.field("normal")(j, 1) = contour.panels[j].normal().y();
+        panels.field("length")(j) = contour.panels[j].length();
+    }
+    panels.resize(contour.panels.size());  // refresh the kind ranges after setting the kinds
+
+    const std::string name = time.timeName();
+    AtomicDirectory folder(caseDir_ / name);
+    VtpWriteOptions options;
+    options.format = format_;
+    options.time = time.value();
+    writeVtp(folder.path() / "vortexElements.vtp", elements, options);
+    writeVtp(folder.path() / "panels.vtp", panels, options);
+    std::filesystem::create_directories(folder.path() / "uniform");
+    writeFileAtomically(folder.path() / "uniform" / "time", time.restartDictionary());
+    folder.commit();
+    elements_.addEntry(name + "/vortexElements.vtp", time.value());
+    elements_.write();
+    panels_.addEntry(name + "/panels.vtp", time.value());
+    panels_.write();
+}
+
+}  // namespace op::vortex

@@ -1,0 +1,27 @@
+#pragma once
+// Writes the state of a VortexFlow into time folders, each written whole or not at all:
+//   <time>/vortexElements.vtp  blob centres with circulation, core and peak vorticity Gamma / (pi sigma^2)
+//   <time>/panels.vtp          panel midpoints with the slip (the bound sheet), phi and the normal
+//   <time>/uniform/time        the time state
+// and vortexElements.vtp.series, panels.vtp.series for ParaView.
+#include <filesystem>
+
+#include "core/time/Time.hpp"
+#include "io/series/SeriesFile.hpp"
+#include "io/vtk/VtpWriter.hpp"
+#include "vortex/flow/VortexFlow.hpp"
+
+namespace op::vortex {
+
+class VortexOutput {
+public:
+    explicit VortexOutput(const Time& time);
+    void write(const Time& time, const VortexFlow& flow);
+
+private:
+    std::filesystem::path caseDir_;
+    VtpFormat format_;
+    SeriesFile elements_, panels_;
+};
+
+}  // namespace op::vortex
