@@ -2,7 +2,7 @@
 # in the build tree, then its validate step, which fails the test when the result is outside its tolerance.
 file(GLOB tutorial_allruns CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tutorials/*/*/Allrun)
 set(app_dirs "")
-foreach(app genParticles opDictionary deltaSphFluid)
+foreach(app genParticles opDictionary deltaSphFluid vortexPlate)
   if(TARGET ${app})
     list(APPEND app_dirs "$<TARGET_FILE_DIR:${app}>")
   endif()

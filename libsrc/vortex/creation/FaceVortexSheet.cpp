@@ -14,12 +14,21 @@ std::unique_ptr<VorticityCreation> selectVorticityCreation(const Dictionary& dic
     return VorticityCreationRegistry::select(dict, "type", dict);
 }
 
+namespace {
+CornerModel readCornerModel(const Dictionary& dict) {
+    return dict.getChoice("cornerModel", {"shearLayerFlux", "sheetAtCorner"}, "sheetAtCorner") == "sheetAtCorner"
+               ? CornerModel::sheetAtCorner
+               : CornerModel::shearLayerFlux;
+}
+}  // namespace
+
 FaceVortexSheet::FaceVortexSheet(const Dictionary& dict, bool shedAtCorners)
     : FaceVortexSheet(shedAtCorners,
-                      shedAtCorners ? dict.getOrDefault<double>("cornerOffset", 1.0, greaterThan(0.0)) : 1.0) {}
+                      shedAtCorners ? dict.getOrDefault<double>("cornerOffset", 1.0, greaterThan(0.0)) : 1.0,
+                      shedAtCorners ? readCornerModel(dict) : CornerModel::sheetAtCorner) {}
 
-FaceVortexSheet::FaceVortexSheet(bool shedAtCorners, double cornerOffset)
-    : shedAtCorners_(shedAtCorners), cornerOffset_(cornerOffset) {}
+FaceVortexSheet::FaceVortexSheet(bool shedAtCorners, double cornerOffset, CornerModel cornerModel)
+    : shedAtCorners_(shedAtCorners), cornerOffset_(cornerOffset), cornerModel_(cornerModel) {}
 
 CreationReport FaceVortexSheet::create(const CreationContext& c, VortexBlobs& blobs) const {
     const auto& panels = c.contour.panels;
@@ -37,17 +46,27 @@ CreationReport FaceVortexSheet::create(const CreationContext& c, VortexBlobs& bl
         }
     if (faceLength == 0.0) return report;
 
-    // Corner shedding: the shear layer arriving at an edge carries circulation at the rate u_s |u_s| / 2.
+    // Corner shedding. shearLayerFlux: the shear layer arriving at an edge carries circulation at the rate
+    // u_s |u_s| / 2, added to the face sheet. sheetAtCorner: the sheet of the face panel running into the edge is
+    // released at the edge instead of above its panel (the edge flux counted once, where the layer separates).
     std::vector<std::pair<Vec2, double>> cornerBlobs;
     if (shedAtCorners_) {
         for (const Corner& corner : c.contour.corners) {
-            double flux = 0.0;
-            if (c.slip[corner.arriving] > 0.0) flux += 0.5 * c.slip[corner.arriving] * c.slip[corner.arriving];
-            if (c.slip[corner.leaving] < 0.0) flux -= 0.5 * c.slip[corner.leaving] * c.slip[corner.leaving];
-            if (flux == 0.0) continue;
+            double gamma = 0.0;
+            for (int j : {corner.arriving, corner.leaving}) {
+                const bool toward = j == corner.arriving ? c.slip[j] > 0.0 : c.slip[j] < 0.0;
+                if (!toward) continue;
+                if (cornerModel_ == CornerModel::shearLayerFlux) {
+                    gamma += 0.5 * c.slip[j] * std::abs(c.slip[j]) * c.dt;
+                } else {
+                    gamma += strength[j];
+                    strength[j] = 0.0;
+                }
+            }
+            if (gamma == 0.0) continue;
             const Vec2 x = c.bodyPosition + corner.point + cornerOffset_ * c.core * corner.outward;
-            cornerBlobs.push_back({x, flux * c.dt});
-            report.cornerCirculation += flux * c.dt;
+            cornerBlobs.push_back({x, gamma});
+            report.cornerCirculation += gamma;
         }
     }
 

@@ -52,17 +52,24 @@ public:
     bool releases() const override { return false; }
 };
 
-// Cases 2 and 3.
+// Cases 2 and 3. Case 3's corner model by name (`cornerModel`): sheetAtCorner (default: the sheet of the face panel
+// running into the edge is released at the edge, so the edge flux is counted once) or shearLayerFlux (vortex.md's
+// dGamma/dt = u_s |u_s| / 2 from those panels, added on top of their sheet: it counts the edge flux twice and
+// over-predicts the KC = 2 drag by 36 %, against 3 % for sheetAtCorner; tutorials/vortexPlate/heavingPlate/README).
+enum class CornerModel { shearLayerFlux, sheetAtCorner };
+
 class FaceVortexSheet : public VorticityCreation {
 public:
     FaceVortexSheet(const Dictionary& dict, bool shedAtCorners);
-    explicit FaceVortexSheet(bool shedAtCorners, double cornerOffset = 1.0);
+    explicit FaceVortexSheet(bool shedAtCorners, double cornerOffset = 1.0,
+                             CornerModel cornerModel = CornerModel::sheetAtCorner);
     CreationReport create(const CreationContext& context, VortexBlobs& blobs) const override;
     bool releases() const override { return true; }
 
 private:
     bool shedAtCorners_;
     double cornerOffset_;  // distance of the nascent corner blob from the edge, in nascent cores
+    CornerModel cornerModel_;
 };
 
 }  // namespace op::vortex
