@@ -72,17 +72,17 @@ TEST_CASE("Lamb-Oseen vortex: core spreading follows the exact diffusion", "[vor
     const double initialError = maxSwirlError(blobs, gamma, nu, t0);
     CHECK(initialError < 1e-3);  // the grid quadrature of an overlapping Gaussian field (h / sigma = 3/4)
 
-    VortexBlobs inviscid = blobs;
+    const VortexBlobs initial = blobs;
     advance(blobs, CoreSpreading(), nu, t0, t1, 20);
     const double error = maxSwirlError(blobs, gamma, nu, t1);
     CAPTURE(initialError, error);
-    // what remains is core spreading's own convection error (a blob moves with the velocity at its centre)
+    // what remains is mostly Heun's second-order time error: 2.7e-3 with 10 steps, 7e-4 with 20
     CHECK(error < 2e-3);
     CHECK(blobs.totalCirculation() == Approx(gamma).epsilon(1e-12));
 
-    // Without diffusion the same run stays at the t0 profile, far from the exact t1 one: the test can fail.
-    advance(inviscid, NoDiffusion(), nu, t0, t1, 20);
-    CHECK(maxSwirlError(inviscid, gamma, nu, t1) > 0.05);
+    // Without diffusion the axisymmetric vortex would keep its t0 profile, far from the exact t1 one: the test can
+    // fail (convection alone only rotates it).
+    CHECK(maxSwirlError(initial, gamma, nu, t1) > 0.05);
 }
 
 TEST_CASE("core splitting keeps circulation and the first and second moments", "[vortex][diffusion]") {

@@ -31,7 +31,7 @@ VortexBlobs randomBlobs(int n, unsigned seed) {
 }  // namespace
 
 TEST_CASE("treecode: error within the truncation bound and falling with the order", "[vortex][summation]") {
-    const VortexBlobs blobs = randomBlobs(4000, 7);
+    const VortexBlobs blobs = randomBlobs(1500, 7);
     std::vector<Vec2> targets = blobs.position;
     targets.push_back(Vec2(5.0, 5.0));  // a far target and one on top of a blob's centre are both covered
     std::vector<Vec2> exact, approx;

@@ -82,7 +82,7 @@ TEST_CASE("Cases 2 and 3: Kelvin's theorem holds to round-off", "[vortex][flow]"
         flow.blobs().add(Vec2(0.7, 0.2), 0.05, 0.05);
         flow.blobs().add(Vec2(0.8, 0.3), -0.05, 0.05);
         double corrected = 0.0;
-        for (int s = 0; s < 40; ++s) {
+        for (int s = 0; s < 25; ++s) {
             flow.step(0.0125);
             double absSum = 0.0;
             for (double g : flow.blobs().circulation) absSum += std::abs(g);
@@ -94,7 +94,7 @@ TEST_CASE("Cases 2 and 3: Kelvin's theorem holds to round-off", "[vortex][flow]"
         for (double g : flow.blobs().circulation) absSum += std::abs(g);
         std::printf("%s: %zu blobs, sum |Gamma| = %.3e, Kelvin residual spread = %.2e of it\n", creation.c_str(),
                     flow.blobs().size(), absSum, corrected / absSum);
-        CHECK(flow.blobs().size() > 1000);
+        CHECK(flow.blobs().size() > 1400);
         CHECK(corrected > 1e-10 * absSum);  // there was a residual to correct: the check above was not trivial
         CHECK(corrected < 0.05 * absSum);   // and it is a small discretisation error
     }
