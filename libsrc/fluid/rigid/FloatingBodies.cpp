@@ -9,18 +9,6 @@
 
 namespace op {
 
-namespace {
-
-template <int Dim>
-Vec<Dim> readVector(const Dictionary& d, const std::string& key) {
-    if constexpr (Dim == 2)
-        return d.get<Vec2>(key);
-    else
-        return d.get<Vec3>(key);
-}
-
-}  // namespace
-
 template <int Dim>
 FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles,
                                     const Vec<Dim>& gravity, bool restart)
@@ -68,7 +56,7 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
         const double density =
             hasMass ? d.get<double>("mass", greaterThan(0)) / V : d.get<double>("density", greaterThan(0));
         body.rb.mass = density * V;
-        body.rb.centre = d.found("centreOfMass") ? readVector<Dim>(d, "centreOfMass") : c;
+        body.rb.centre = d.found("centreOfMass") ? d.get<Vec<Dim>>("centreOfMass") : c;
         typename RotationTraits<Dim>::Inertia I{};
         if constexpr (Dim == 3) I.setZero();
         for (std::size_t i = particles.kindBegin(ParticleKind::wall); i < particles.kindEnd(ParticleKind::wall); ++i) {
@@ -89,7 +77,7 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
             else
                 body.rb.inertia = d.get<Eigen::Matrix3d>("inertia");
         }
-        body.rb.velocity = d.found("velocity") ? readVector<Dim>(d, "velocity") : Vec<Dim>::Zero();
+        body.rb.velocity = d.found("velocity") ? d.get<Vec<Dim>>("velocity") : Vec<Dim>::Zero();
         const bool fixed = d.getOrDefault<bool>("fixed", false);
         for (const auto& axis : d.getOrDefault<std::vector<std::string>>("fixedAxes", {})) {
             const auto it = std::find(axisNames.begin(), axisNames.end(), axis);
@@ -106,8 +94,8 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
                 moorings->markUsed(me.keyword());
                 const Dictionary& md = me.dict();
                 MooringSpring<Dim> s;
-                s.anchor = readVector<Dim>(md, "anchor");
-                s.fairlead = readVector<Dim>(md, "fairlead") - body.rb.centre;  // body frame = world frame at start
+                s.anchor = md.get<Vec<Dim>>("anchor");
+                s.fairlead = md.get<Vec<Dim>>("fairlead") - body.rb.centre;  // body frame = world frame at start
                 s.stiffness = md.get<double>("stiffness", greaterThan(0));
                 const double startLength = (s.fairlead + body.rb.centre - s.anchor).norm();
                 s.restLength = md.getOrDefault<double>("restLength", startLength, atLeast(0));
