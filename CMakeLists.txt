@@ -18,10 +18,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  # Paths relative to the source tree and no working directory in the hash: a fresh clone elsewhere (as CI makes)
-  # still hits the cache.
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1
-                                  ${CCACHE_PROGRAM})
+  # Plain ccache: CCACHE_BASEDIR would make __FILE__ relative and break the source-tree etc/ lookup.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
