@@ -32,6 +32,8 @@ void initialiseSolidFields(SolidScene<Dim>& scene) {
     p.addField("density", FieldType::scalar);
     p.addField("mass", FieldType::scalar);
     p.addIntField("constraint", -1);
+    p.addIntField("body");  // one body unless the case divides it
+    if (scene.bodyNames.empty()) scene.bodyNames = {"solid"};
     const auto& material = p.intField("material").values;
     const Field& volume = p.field("volume");
     Field& density = p.field("density");

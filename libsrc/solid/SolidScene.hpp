@@ -7,7 +7,8 @@
 //                           vonMises (equivalent stress)
 //   constraintForce: on clamped and prescribed particles, the force the rest of the body exerts on them
 //                    (m_i times the acceleration the momentum equation gives before the constraint overrides it)
-//   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1)
+//   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1),
+//               body (index into bodyNames)
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,28 @@ struct PrescribedVelocity {
 
 enum class SolidIntegrator { symplectic, forwardEuler };
 
+// Contact between bodies (sets of regions). The SPH sums run within a body only, so bodies can slide and separate;
+// particles of different bodies closer than `distance` repel by a spring-dashpot along the line of centres
+// (a penalty contact, Campbell, Vignjevic & Libersky 2000 in spirit), with optional regularised Coulomb friction.
+// The stiffness k = stiffnessFactor M d^(Dim-2), M the harmonic mean of the two P-wave moduli, makes the contact
+// layer of one spacing as stiff as the material: it compresses by the material's own strain, p d / M.
+struct SolidContact {
+    bool enabled = false;
+    double distance = 0;  // d [m]
+    double stiffnessFactor = 1.0;
+    double dampingRatio = 0.1;   // of the pair's critical damping 2 sqrt(k m_i m_j / (m_i + m_j))
+    double friction = 0.0;       // Coulomb mu
+    double slipVelocity = 1e-3;  // [m/s] below which friction is proportional to the slip (regularisation)
+};
+
+// Running totals for the energy budget (time integrals over the run; a few reductions per step).
+struct SolidEnergyTotals {
+    double external = 0;  // work done by the prescribed-velocity and clamped particles on the rest
+    double plastic = 0;   // sum_i V_i sigma_eq,i d epsbar_p,i
+    double viscous = 0;   // dissipated by the artificial viscosity
+    double contact = 0;   // taken up by contact (spring energy + damping + friction)
+};
+
 struct SolidNumerics {
     std::string kernel = "cubicSpline";
     double dx = 0, h = 0;
@@ -49,6 +72,8 @@ struct SolidNumerics {
     // sum_j m_j (R_i + R_j) (W_ij / W(dx))^n grad W_ij. epsilon 0 switches it off.
     double artificialStressEpsilon = 0.0;
     int artificialStressExponent = 4;
+    // Verlet neighbour list: pairs within (2h + skin) are listed and re-used until a particle has moved skin/2.
+    double neighbourSkin = 0;  // [m]; 0 = 0.1 h
 };
 
 template <int Dim>
@@ -58,7 +83,10 @@ struct SolidScene {
     std::vector<PrescribedVelocity<Dim>> prescribed;
     PeriodicBox<Dim> box;                  // periodic axes (e.g. a bar in uniaxial strain)
     std::vector<std::string> regionNames;  // by the int field "region"
+    std::vector<std::string> bodyNames;    // by the int field "body"
     SolidNumerics numerics;
+    SolidContact contact;
+    SolidEnergyTotals energy;
 
     bool anyPlastic() const {
         for (const auto& m : materials)

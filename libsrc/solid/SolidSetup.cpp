@@ -16,6 +16,70 @@ Dictionary readRequired(const std::filesystem::path& file, const std::string& wh
     return Dictionary::fromFile(file);
 }
 
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : " ") + n;
+    return s;
+}
+
+// bodies { <name> { regions (...); } } and contact { ... }: every region in exactly one body; contact only between
+// bodies, so it needs two of them, and two bodies need a contact choice (without one they would pass through).
+template <int Dim>
+void readBodies(const Dictionary& sp, const std::vector<std::string>& regionNames, SolidCaseSetup<Dim>& setup,
+                double dx) {
+    SolidScene<Dim>& scene = setup.scene;
+    setup.regionBody.assign(setup.regionMaterial.size(), -1);
+    const Dictionary* bodies = sp.subDictPtr("bodies");
+    const Dictionary* contact = sp.subDictPtr("contact");
+    if (!bodies) {
+        scene.bodyNames = {"solid"};
+        for (auto& b : setup.regionBody) b = 0;
+        if (contact) sp.failAt("contact", "contact acts between bodies: list two or more in bodies { }");
+        return;
+    }
+    auto regionIndex = [&](const std::string& name) {
+        for (std::size_t r = 0; r < scene.regionNames.size(); ++r)
+            if (scene.regionNames[r] == name) return static_cast<int>(r);
+        return -1;
+    };
+    for (const auto& e : bodies->entries()) {
+        if (!e.isDict()) bodies->failAt(e.keyword(), "each body is a dictionary { regions (...); }");
+        bodies->markUsed(e.keyword());
+        const int body = static_cast<int>(scene.bodyNames.size());
+        scene.bodyNames.push_back(e.keyword());
+        for (const auto& name : e.dict().get<std::vector<std::string>>("regions")) {
+            const int r = regionIndex(name);
+            if (r < 0) e.dict().failAt("regions", "no region '" + name + "'; regions: " + joined(regionNames));
+            if (setup.regionBody[r] >= 0)
+                e.dict().failAt("regions", "region '" + name + "' is already in body '" +
+                                               scene.bodyNames[static_cast<std::size_t>(setup.regionBody[r])] + "'");
+            setup.regionBody[r] = body;
+        }
+    }
+    for (const auto& name : regionNames)
+        if (setup.regionBody[regionIndex(name)] < 0)
+            bodies->fail("region '" + name + "' is in no body; give each region to one body");
+    if (scene.bodyNames.size() < 2) {
+        if (contact) sp.failAt("contact", "contact acts between bodies: list two or more in bodies { }");
+        return;
+    }
+    if (!contact)
+        bodies->fail(
+            "two or more bodies need contact { type penalty; } (or type none, and they pass through "
+            "each other)");
+    SolidContact& c = scene.contact;
+    c.enabled = contact->getChoice("type", {"penalty", "none"}) == "penalty";
+    if (!c.enabled) return;
+    c.distance = contact->getOrDefault<double>("distance", dx, greaterThan(0));
+    c.stiffnessFactor = contact->getOrDefault<double>("stiffness", 1.0, greaterThan(0));
+    c.dampingRatio = contact->getOrDefault<double>("damping", 0.1, between(0, 1));
+    c.friction = contact->getOrDefault<double>("friction", 0.0, atLeast(0));
+    c.slipVelocity = contact->getOrDefault<double>("slipVelocity", 1e-3, greaterThan(0));
+    if (c.distance > 2 * scene.numerics.h)
+        contact->failAt("distance", "the contact distance must not exceed the kernel support 2h = " +
+                                        std::to_string(2 * scene.numerics.h) + " m");
+}
+
 }  // namespace
 
 SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir) {
@@ -61,6 +125,7 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
                         ? SolidIntegrator::forwardEuler
                         : SolidIntegrator::symplectic;
     nm.kernelGradientCorrection = sc.getChoice("kernelGradientCorrection", {"bonetLok", "none"}, "none") == "bonetLok";
+    nm.neighbourSkin = sc.getOrDefault<double>("neighbourSkin", 0.1 * nm.h, between(0, 2 * nm.h));
 
     // Materials.
     const Dictionary& sp = dicts.solidProperties;
@@ -130,6 +195,7 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
                         for (const auto& n : regionNames) s += (s.empty() ? "" : " ") + n;
                         return s;
                     }());
+    readBodies(sp, regionNames, setup, dx);
     return setup;
 }
 
@@ -138,9 +204,11 @@ void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles
     // Add both fields before taking references: addIntField may reallocate the list of int fields.
     particles.addIntField("material");
     particles.addIntField("constraint", -1);
+    particles.addIntField("body");
     const auto& region = particles.intField("region").values;
     auto& material = particles.intField("material").values;
     auto& constraint = particles.intField("constraint").values;
+    auto& body = particles.intField("body").values;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const auto r = static_cast<std::size_t>(region[i]);
         if (r >= setup.regionMaterial.size() || setup.regionMaterial[r] < 0)
@@ -148,6 +216,7 @@ void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles
                              ", which constant/particles/particleInfo does not list");
         material[i] = setup.regionMaterial[r];
         constraint[i] = setup.regionConstraint[r];
+        body[i] = setup.regionBody[r];
     }
 }
 

@@ -5,8 +5,11 @@
 //                                                          constitutiveModel { type ...; } } }
 //                                     constraints { <region> { type fixed; } | { type prescribedVelocity;
 //                                                   times (t0 t1 ...); values ((u v [w]) ...); } }
+//                                     bodies { <body> { regions (r1 r2 ...); } }   (absent: one body of all regions)
+//                                     contact { type penalty | none; stiffness; damping; friction; distance; }
 //   system/sphSchemes                 kernel { type; hdx; }  artificialViscosity { alpha; beta; }
 //                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
+//                                     neighbourSkin (m, default 0.1 h)
 #include <filesystem>
 
 #include "core/dictionary/Dictionary.hpp"
@@ -26,12 +29,13 @@ struct SolidCaseSetup {
     SolidScene<Dim> scene;              // particles empty
     std::vector<int> regionMaterial;    // by region index
     std::vector<int> regionConstraint;  // by region index: -1 free, 0 fixed, k > 0 prescribed velocity k-1
+    std::vector<int> regionBody;        // by region index
 };
 
 template <int Dim>
 SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts);
 
-// Sets the int fields "material" and "constraint" of particles read from a time folder (int field "region").
+// Sets the int fields "material", "constraint" and "body" of particles read from a time folder (int field "region").
 template <int Dim>
 void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles);
 

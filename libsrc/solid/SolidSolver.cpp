@@ -27,13 +27,38 @@ Eigen::Matrix3d embed(const Tensor<Dim>& t) {
     return m;
 }
 
+// The asked skin (default 0.1 h), but no wider than a short periodic axis allows (the cell list needs three
+// cells of 2h + skin along it); 0 means a new list every step.
+template <int Dim>
+double listSkin(const SolidScene<Dim>& scene) {
+    const SolidNumerics& nm = scene.numerics;
+    double skin = nm.neighbourSkin > 0 ? nm.neighbourSkin : 0.1 * nm.h;
+    const double rc = kernelInfo(nm.kernel).supportFactor * nm.h;
+    for (int d = 0; d < Dim; ++d)
+        if (scene.box.periodic(d)) skin = std::min(skin, std::max(0.0, scene.box.axes[d].length() / 3.0 - rc) * 0.999);
+    return skin;
+}
+
 }  // namespace
 
 template <int Dim>
 SolidSolver<Dim>::SolidSolver(SolidScene<Dim> scene, double /*startTime*/)
     : scene_(std::move(scene)),
-      cells_(kernelInfo(scene_.numerics.kernel).supportFactor * scene_.numerics.h, scene_.box) {
+      skin_(listSkin(scene_)),
+      cells_(kernelInfo(scene_.numerics.kernel).supportFactor * scene_.numerics.h + skin_, scene_.box) {
     initialiseSolidFields(scene_);
+    if (scene_.contact.enabled && scene_.contact.distance + skin_ > cells_.searchRadius())
+        throw InputError("the contact distance " + std::to_string(scene_.contact.distance) +
+                         " m exceeds the kernel support");
+    // Image codes: 3^d digits of (shift + 1) per axis.
+    for (int code = 0; code < 27; ++code) {
+        int rest = code;
+        for (int d = 0; d < Dim; ++d) {
+            const int s = rest % 3 - 1;
+            rest /= 3;
+            shifts_[static_cast<std::size_t>(code)][d] = scene_.box.periodic(d) ? s * scene_.box.axes[d].length() : 0.0;
+        }
+    }
     sortParticles();
 }
 
@@ -47,14 +72,102 @@ void SolidSolver<Dim>::withKernel(F&& f) {
 }
 
 template <int Dim>
-void SolidSolver<Dim>::sortParticles() {
-    cells_.sortParticles(scene_.particles);
-    gradU_.assign(scene_.particles.size(), Tensor<Dim>::Zero());
-    correction_.assign(scene_.particles.size(), Tensor<Dim>::Identity());
+Vec<Dim> SolidSolver<Dim>::position(std::size_t i) const {
+    Vec<Dim> x;
+    for (int d = 0; d < Dim; ++d) x[d] = scene_.particles.x(d)[i];
+    return x;
 }
 
 template <int Dim>
-template <class Kernel>
+template <bool Periodic>
+Vec<Dim> SolidSolver<Dim>::pairVector(const Vec<Dim>& xi, std::size_t j, std::uint8_t shift) const {
+    Vec<Dim> r;
+    for (int d = 0; d < Dim; ++d) r[d] = xi[d] - scene_.particles.x(d)[j];
+    if constexpr (Periodic) r -= shifts_[shift];
+    return r;
+}
+
+template <int Dim>
+void SolidSolver<Dim>::sortParticles() {
+    auto& p = scene_.particles;
+    cells_.sortParticles(p);
+    const std::size_t n = p.size();
+    gradU_.assign(n, Tensor<Dim>::Zero());
+    correction_.assign(n, Tensor<Dim>::Identity());
+    xBuilt_.resize(n * Dim);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < Dim; ++d) xBuilt_[i * Dim + d] = p.x(d)[i];
+
+    const auto& body = p.intField("body").values;
+    const double rc = cells_.searchRadius();
+    const double rcContact = scene_.contact.enabled ? scene_.contact.distance + skin_ : 0.0;
+    const bool periodic = scene_.box.anyPeriodic();
+    // Per-particle lists first (in parallel), then packed.
+    std::vector<std::vector<std::uint32_t>> own(n), other(n);
+    std::vector<std::vector<std::uint8_t>> ownShift(periodic ? n : 0), otherShift(periodic ? n : 0);
+    const auto nn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        const Vec<Dim> xi = position(i);
+        cells_.forEachNeighbour(i, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
+            std::uint8_t code = 13;  // no shift
+            if (periodic) {
+                int c = 0, scale = 1;
+                for (int d = 0; d < Dim; ++d, scale *= 3) {
+                    const double L = scene_.box.axes[d].length();
+                    const int s =
+                        scene_.box.periodic(d) ? static_cast<int>(std::lround((xi[d] - p.x(d)[j] - rij[d]) / L)) : 0;
+                    c += (s + 1) * scale;
+                }
+                if constexpr (Dim == 2) c += 9;  // the unused z digit at "no shift"
+                code = static_cast<std::uint8_t>(c);
+            }
+            if (body[j] == body[i]) {
+                own[i].push_back(static_cast<std::uint32_t>(j));
+                if (periodic) ownShift[i].push_back(code);
+            } else if (r2 < rcContact * rcContact) {
+                other[i].push_back(static_cast<std::uint32_t>(j));
+                if (periodic) otherShift[i].push_back(code);
+            }
+        });
+    }
+    (void)rc;
+    auto pack = [&](const auto& lists, const auto& shiftLists, auto& start, auto& flat, auto& flatShift) {
+        start.assign(n + 1, 0);
+        for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::uint32_t>(lists[i].size());
+        flat.resize(start[n]);
+        flatShift.resize(periodic ? start[n] : 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            std::copy(lists[i].begin(), lists[i].end(), flat.begin() + start[i]);
+            if (periodic) std::copy(shiftLists[i].begin(), shiftLists[i].end(), flatShift.begin() + start[i]);
+        }
+    };
+    pack(own, ownShift, start_, nbr_, shift_);
+    pack(other, otherShift, contactStart_, contactNbr_, contactShift_);
+    gradW_.resize(nbr_.size());
+    artificialStressW_.resize(scene_.numerics.artificialStressEpsilon > 0 ? nbr_.size() : 0);
+    ++builds_;
+}
+
+template <int Dim>
+void SolidSolver<Dim>::rebuildIfMoved() {
+    const auto& p = scene_.particles;
+    const double limit2 = 0.25 * skin_ * skin_;
+    double worst = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double r2 = 0;
+        for (int d = 0; d < Dim; ++d) {
+            const double dd = p.x(d)[i] - xBuilt_[i * Dim + d];
+            r2 += dd * dd;
+        }
+        worst = std::max(worst, r2);
+    }
+    if (worst >= limit2) sortParticles();
+}
+
+template <int Dim>
+template <class Kernel, bool Periodic>
 void SolidSolver<Dim>::computeVelocityGradient() {
     auto& p = scene_.particles;
     const Field& u = p.field("velocity");
@@ -62,18 +175,28 @@ void SolidSolver<Dim>::computeVelocityGradient() {
     const Field& m = p.field("mass");
     const double h = scene_.numerics.h;
     const bool correct = scene_.numerics.kernelGradientCorrection;
+    const bool artificialStress = !artificialStressW_.empty();
+    const double wDx = Kernel::W(scene_.numerics.dx, h);
+    const int nExp = scene_.numerics.artificialStressExponent;
+    std::vector<double> V(p.size());
+    for (std::size_t j = 0; j < p.size(); ++j) V[j] = m(j) / rho(j);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
+        const Vec<Dim> xi = position(i);
         const Vec<Dim> ui = vecAt<Dim>(u, i);
         Tensor<Dim> L = Tensor<Dim>::Zero(), A = Tensor<Dim>::Zero();
-        cells_.forEachNeighbour(i, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
-            const Vec<Dim> gradW = rij * Kernel::gradFactor(std::sqrt(r2), h);
-            const double Vj = m(j) / rho(j);
-            L += Vj * (vecAt<Dim>(u, j) - ui) * gradW.transpose();
-            if (correct) A -= Vj * rij * gradW.transpose();
-        });
+        for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+            const std::size_t j = nbr_[k];
+            const Vec<Dim> rij = pairVector<Periodic>(xi, j, Periodic ? shift_[k] : 13);
+            const double r = std::sqrt(rij.squaredNorm());
+            const Vec<Dim> gradW = rij * Kernel::gradFactor(r, h);  // zero beyond the support
+            gradW_[k] = gradW;
+            if (artificialStress) artificialStressW_[k] = std::pow(Kernel::W(r, h) / wDx, nExp);
+            L += V[j] * (vecAt<Dim>(u, j) - ui) * gradW.transpose();
+            if (correct) A -= V[j] * rij * gradW.transpose();
+        }
         // A = I for a full, regular neighbourhood; a particle with too few neighbours keeps the plain gradient.
         if (correct && std::abs(A.determinant()) > 1e-3) {
             const Tensor<Dim> Ainv = A.inverse();
@@ -87,8 +210,53 @@ void SolidSolver<Dim>::computeVelocityGradient() {
 }
 
 template <int Dim>
-template <class Kernel>
-void SolidSolver<Dim>::computeAcceleration() {
+template <bool Periodic>
+void SolidSolver<Dim>::addContactForces(std::vector<double>& contactPower) {
+    auto& p = scene_.particles;
+    const Field& u = p.field("velocity");
+    const Field& m = p.field("mass");
+    Field& a = p.field("acceleration");
+    const auto& material = p.intField("material").values;
+    const SolidContact& c = scene_.contact;
+    const double d = c.distance, d2 = d * d;
+    const double area = Dim == 3 ? d : 1.0;  // k = factor M d^(Dim-2)
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        if (contactStart_[i] == contactStart_[i + 1]) continue;
+        const Vec<Dim> xi = position(i);
+        const Vec<Dim> ui = vecAt<Dim>(u, i);
+        const double Mi = scene_.materials[static_cast<std::size_t>(material[i])].model->elastic().pWaveModulus();
+        Vec<Dim> f = Vec<Dim>::Zero();
+        for (std::uint32_t q = contactStart_[i]; q < contactStart_[i + 1]; ++q) {
+            const std::size_t j = contactNbr_[q];
+            const Vec<Dim> rij = pairVector<Periodic>(xi, j, Periodic ? contactShift_[q] : 13);
+            const double r2 = rij.squaredNorm();
+            if (r2 >= d2) continue;
+            const double r = std::sqrt(r2);
+            const Vec<Dim> normal = rij / r;  // from j to i
+            const double Mj = scene_.materials[static_cast<std::size_t>(material[j])].model->elastic().pWaveModulus();
+            const double k = c.stiffnessFactor * 2.0 * Mi * Mj / (Mi + Mj) * area;
+            const double mEff = m(i) * m(j) / (m(i) + m(j));
+            const Vec<Dim> vij = ui - vecAt<Dim>(u, j);
+            const double vn = vij.dot(normal);
+            // Spring-dashpot that only pushes.
+            const double fn = std::max(0.0, k * (d - r) - 2.0 * c.dampingRatio * std::sqrt(k * mEff) * vn);
+            f += fn * normal;
+            if (c.friction > 0) {
+                const Vec<Dim> vt = vij - vn * normal;
+                f -= c.friction * fn / std::sqrt(vt.squaredNorm() + c.slipVelocity * c.slipVelocity) * vt;
+            }
+        }
+        for (int dd = 0; dd < Dim; ++dd) a(i, dd) += f[dd] / m(i);
+        contactPower[i] = f.dot(ui);
+    }
+}
+
+template <int Dim>
+template <class Kernel, bool Periodic>
+void SolidSolver<Dim>::computeAcceleration(double dt) {
     auto& p = scene_.particles;
     const Field& u = p.field("velocity");
     const Field& rho = p.field("density");
@@ -99,13 +267,12 @@ void SolidSolver<Dim>::computeAcceleration() {
     const auto& material = p.intField("material").values;
     const StressField<Dim> stress = StressField<Dim>::bind(p);
     const double h = scene_.numerics.h, alpha = scene_.numerics.alpha, beta = scene_.numerics.beta;
+    const bool viscosity = alpha > 0 || beta > 0;
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     // sigma/rho^2 and the sound speed once per particle rather than per pair.
     std::vector<Tensor<Dim>> sOverRho2(p.size());
     std::vector<double> c(p.size());
     const double eps = scene_.numerics.artificialStressEpsilon;
-    const int nExp = scene_.numerics.artificialStressExponent;
-    const double wDx = Kernel::W(scene_.numerics.dx, h);
     std::vector<Tensor<Dim>> R(eps > 0 ? p.size() : 0);
     for (std::size_t i = 0; i < R.size(); ++i) {
         const Tensor<Dim> sigma = stress.get(i).template topLeftCorner<Dim, Dim>();
@@ -122,27 +289,52 @@ void SolidSolver<Dim>::computeAcceleration() {
         const auto& mat = scene_.materials[static_cast<std::size_t>(material[i])];
         c[i] = std::sqrt(mat.model->elastic().pWaveModulus() / rho(i));
     }
+    std::vector<double> viscousPower(p.size(), 0.0), contactPower(p.size(), 0.0);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
+        const Vec<Dim> xi = position(i);
         const Vec<Dim> ui = vecAt<Dim>(u, i);
-        Vec<Dim> ai = Vec<Dim>::Zero();
-        cells_.forEachNeighbour(i, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
-            const Vec<Dim> gradW = rij * Kernel::gradFactor(std::sqrt(r2), h);
+        Vec<Dim> ai = Vec<Dim>::Zero(), aVisc = Vec<Dim>::Zero();
+        for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+            const std::size_t j = nbr_[k];
+            const Vec<Dim>& gradW = gradW_[k];
             Vec<Dim> f = (sOverRho2[i] + sOverRho2[j]) * gradW;
-            if (eps > 0) f += std::pow(Kernel::W(std::sqrt(r2), h) / wDx, nExp) * (R[i] + R[j]) * gradW;
-            const double vr = (ui - vecAt<Dim>(u, j)).dot(rij);
-            if (vr < 0 && (alpha > 0 || beta > 0)) {
-                const double mu = h * vr / (r2 + 0.01 * h * h);
-                const double pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho(i) + rho(j)));
-                f -= pi * gradW;
+            if (eps > 0) f += artificialStressW_[k] * (R[i] + R[j]) * gradW;
+            if (viscosity) {
+                const Vec<Dim> rij = pairVector<Periodic>(xi, j, Periodic ? shift_[k] : 13);
+                const double vr = (ui - vecAt<Dim>(u, j)).dot(rij);
+                if (vr < 0) {
+                    const double mu = h * vr / (rij.squaredNorm() + 0.01 * h * h);
+                    const double pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho(i) + rho(j)));
+                    aVisc -= m(j) * pi * gradW;
+                }
             }
             ai += m(j) * f;
-        });
+        }
+        ai += aVisc;
         for (int d = 0; d < Dim; ++d) a(i, d) = ai[d];
-        if (constraint[i] >= 0)
-            for (int d = 0; d < Dim; ++d) reaction(i, d) = m(i) * ai[d];
+        viscousPower[i] = m(i) * aVisc.dot(ui);
     }
+    if (scene_.contact.enabled) addContactForces<Periodic>(contactPower);
+    // The reaction on constrained particles, and the power the constraints put in: -sum_c m_c u_c . a_c.
+    double external = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (constraint[i] < 0) continue;
+        Vec<Dim> ai = vecAt<Dim>(a, i);
+        for (int d = 0; d < Dim; ++d) reaction(i, d) = m(i) * ai[d];
+        external -= m(i) * ai.dot(vecAt<Dim>(u, i));
+    }
+    // Rectangle rule at the velocities the forces were evaluated with (the mid-step ones in kick-drift-kick).
+    double viscous = 0, contact = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        viscous += viscousPower[i];
+        contact += contactPower[i];
+    }
+    auto& e = scene_.energy;
+    e.viscous -= dt * viscous;
+    e.contact -= dt * contact;
+    e.external += dt * external;
     accelerationValid_ = true;
 }
 
@@ -150,13 +342,15 @@ template <int Dim>
 void SolidSolver<Dim>::updateStressAndDensity(double dt) {
     auto& p = scene_.particles;
     Field& rho = p.field("density");
+    const Field& m = p.field("mass");
     const auto& material = p.intField("material").values;
     const StressField<Dim> stress = StressField<Dim>::bind(p);
     Field* plasticStrain = p.findField("plasticStrain");
     Field* plasticFraction = p.findField("plasticFraction");
     Field* vonMises = p.findField("vonMises");
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+    double plasticWork = 0;
+#pragma omp parallel for schedule(static) reduction(+ : plasticWork)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         const Eigen::Matrix3d L = embed<Dim>(gradU_[i]);
@@ -169,12 +363,16 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
         model.update(D * dt, s);
         stress.set(i, s.stress);
         if (model.plastic()) {
+            // sigma : d eps_p = sigma_eq d epsbar_p for J2 flow.
+            const double vm = vonMisesStress(s.stress);
+            plasticWork += m(i) / rho(i) * vm * (s.plasticStrain - (*plasticStrain)(i));
             (*plasticStrain)(i) = s.plasticStrain;
             (*plasticFraction)(i) = s.plasticFraction;
-            (*vonMises)(i) = vonMisesStress(s.stress);
+            (*vonMises)(i) = vm;
         }
         rho(i) *= 1.0 - dt * L.trace();
     }
+    scene_.energy.plastic += plasticWork;
 }
 
 template <int Dim>
@@ -182,17 +380,22 @@ void SolidSolver<Dim>::applyConstraints(double t) {
     auto& p = scene_.particles;
     Field& u = p.field("velocity");
     Field& a = p.field("acceleration");
+    const Field& m = p.field("mass");
     const auto& constraint = p.intField("constraint").values;
     std::vector<Vec<Dim>> v(scene_.prescribed.size());
     for (std::size_t k = 0; k < v.size(); ++k) v[k] = scene_.prescribed[k].at(t);
+    // The kinetic energy the prescribed motion gives the constrained particles is work of the loading too.
+    double kineticChange = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (constraint[i] < 0) continue;
         const Vec<Dim> ui = constraint[i] == 0 ? Vec<Dim>::Zero() : v[static_cast<std::size_t>(constraint[i] - 1)];
+        kineticChange += 0.5 * m(i) * (ui.squaredNorm() - vecAt<Dim>(u, i).squaredNorm());
         for (int d = 0; d < Dim; ++d) {
             u(i, d) = ui[d];
             a(i, d) = 0;
         }
     }
+    scene_.energy.external += kineticChange;
 }
 
 template <int Dim>
@@ -236,35 +439,41 @@ template <int Dim>
 void SolidSolver<Dim>::step(double dt, double t) {
     withKernel([&](auto kernel) {
         using K = decltype(kernel);
-        if (scene_.numerics.integrator == SolidIntegrator::forwardEuler) {
-            // The seed: every rate from the state at t, then rho, u, sigma and x advanced together.
-            applyConstraints(t);
-            computeVelocityGradient<K>();
-            computeAcceleration<K>();
-            updateStressAndDensity(dt);
-            drift(dt);
-            kick(dt);
-            applyConstraints(t + dt);
-        } else {
-            // Kick-drift-kick: the strain rate is evaluated from the mid-step velocity at the new positions, the
-            // force from the new stress (the explicit central-difference scheme of FE codes).
-            if (!accelerationValid_) {
+        auto run = [&]<bool Periodic>() {
+            if (scene_.numerics.integrator == SolidIntegrator::forwardEuler) {
+                // The seed: every rate from the state at t, then rho, u, sigma and x advanced together.
                 applyConstraints(t);
-                computeVelocityGradient<K>();  // for the kernel-gradient correction only
-                computeAcceleration<K>();
+                computeVelocityGradient<K, Periodic>();
+                computeAcceleration<K, Periodic>(dt);
+                updateStressAndDensity(dt);
+                drift(dt);
+                kick(dt);
+                applyConstraints(t + dt);
+            } else {
+                // Kick-drift-kick: the strain rate is evaluated from the mid-step velocity at the new positions,
+                // the force from the new stress (the explicit central-difference scheme of FE codes).
+                if (!accelerationValid_) {
+                    applyConstraints(t);
+                    computeVelocityGradient<K, Periodic>();  // the kernel gradients and Bonet-Lok's correction
+                    computeAcceleration<K, Periodic>(0.0);
+                }
+                kick(0.5 * dt);
+                applyConstraints(t + 0.5 * dt);
+                drift(dt);
+                rebuildIfMoved();
+                computeVelocityGradient<K, Periodic>();
+                updateStressAndDensity(dt);
+                computeAcceleration<K, Periodic>(dt);
+                kick(0.5 * dt);
+                applyConstraints(t + dt);
             }
-            kick(0.5 * dt);
-            applyConstraints(t + 0.5 * dt);
-            drift(dt);
-            sortParticles();
-            computeVelocityGradient<K>();
-            updateStressAndDensity(dt);
-            computeAcceleration<K>();
-            kick(0.5 * dt);
-            applyConstraints(t + dt);
-        }
+        };
+        if (scene_.box.anyPeriodic())
+            run.template operator()<true>();
+        else
+            run.template operator()<false>();
     });
-    if (scene_.numerics.integrator == SolidIntegrator::forwardEuler) sortParticles();
+    if (scene_.numerics.integrator == SolidIntegrator::forwardEuler) rebuildIfMoved();
     checkFinite(t + dt);
 }
 
@@ -296,8 +505,16 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
     for (const auto& m : scene_.materials)
         os << "  material " << m.name << ": " << m.model->name() << ", rho0 " << m.density << ", E "
            << m.model->elastic().E << ", G " << m.model->elastic().G << ", P-wave speed " << m.pWaveSpeed() << " m/s\n";
+    os << "  bodies:";
+    for (const auto& b : scene_.bodyNames) os << " " << b;
+    os << "; neighbour list: " << pairCount() / std::max<std::size_t>(1, particleCount())
+       << " pairs per particle, skin " << skin_ << " m\n";
     os << "  passes: velocity gradient, Jaumann rotation + " << (scene_.anyPlastic() ? "plastic" : "elastic")
        << " stress update, continuity, momentum" << (nm.alpha > 0 || nm.beta > 0 ? " with artificial viscosity" : "")
+       << (scene_.contact.enabled
+               ? ", penalty contact between bodies (distance " + std::to_string(scene_.contact.distance) +
+                     " m, friction " + std::to_string(scene_.contact.friction) + ")"
+               : std::string(scene_.bodyNames.size() > 1 ? ", no contact" : ""))
        << "; fields: velocity displacement acceleration constraintForce density mass stress"
        << (Dim == 2 ? " stressZZ" : "") << (scene_.anyPlastic() ? " plasticStrain plasticFraction vonMises" : "")
        << "\n";

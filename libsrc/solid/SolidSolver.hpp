@@ -8,6 +8,11 @@
 //                 response to the strain increment D dt
 // Integrators: symplectic (kick-drift-kick, the default) or the seed's forward Euler. Plane strain in 2D: the
 // stress keeps its zz component, the strain rate has none.
+//
+// The sums run over a Verlet list (pairs within 2h + skin, rebuilt with a cell sort once a particle has moved
+// skin/2): a solid's particles keep their neighbours, so the list is built rarely and the kernel gradient of each
+// pair is computed once per step and shared by the velocity-gradient and momentum sums. The sums run within a
+// body; pairs of different bodies closer than the contact distance get the penalty contact force instead.
 #include <iosfwd>
 
 #include "particles/neighbours/CellList.hpp"
@@ -29,27 +34,48 @@ public:
     const SolidScene<Dim>& scene() const { return scene_; }
     SolidScene<Dim>& scene() { return scene_; }
     std::size_t particleCount() const { return scene_.particles.size(); }
+    std::size_t pairCount() const { return nbr_.size(); }  // listed same-body pairs, both directions
+    std::size_t neighbourListBuilds() const { return builds_; }
+    // Cell sort and a new Verlet list (also after the particles were changed from outside).
     void sortParticles();
 
 private:
-    template <class Kernel>
+    template <class Kernel, bool Periodic>
     void computeVelocityGradient();
-    template <class Kernel>
-    void computeAcceleration();
+    template <class Kernel, bool Periodic>
+    void computeAcceleration(double dt);
+    template <bool Periodic>
+    void addContactForces(std::vector<double>& contactPower);
     void updateStressAndDensity(double dt);
     void applyConstraints(double t);
     void drift(double dt);
     void kick(double dt);
     void checkFinite(double t) const;
+    void rebuildIfMoved();
 
     template <class F>
     void withKernel(F&& f);
+    template <bool Periodic>
+    Vec<Dim> pairVector(const Vec<Dim>& xi, std::size_t j, std::uint8_t shift) const;
+    Vec<Dim> position(std::size_t i) const;
 
     SolidScene<Dim> scene_;
-    CellList<Dim> cells_;
-    std::vector<Tensor<Dim>> gradU_;       // per particle, the last velocity gradient
-    std::vector<Tensor<Dim>> correction_;  // per particle, Bonet-Lok's A^-T (identity without correction)
+    double skin_;
+    CellList<Dim> cells_;  // search radius 2h + skin: builds the Verlet list
+    // Verlet list in CSR form: the same-body neighbours of i are nbr_[start_[i] .. start_[i+1]), the other bodies'
+    // particles within contact distance + skin are contactNbr_[contactStart_[i] ..). Periodic boxes: the image
+    // of each pair as a code into shifts_ (x_i - x_j - shifts_[code] is the pair vector).
+    std::vector<std::uint32_t> start_, nbr_, contactStart_, contactNbr_;
+    std::vector<std::uint8_t> shift_, contactShift_;
+    std::array<Vec<Dim>, 27> shifts_{};
+    std::vector<double> xBuilt_;             // positions at the last build, Dim per particle
+    std::vector<Vec<Dim>> gradW_;            // per listed pair, at the current positions
+    std::vector<double> artificialStressW_;  // per listed pair, (W_ij / W(dx))^n, with artificial stress only
+    std::vector<Tensor<Dim>> gradU_;         // per particle, the last velocity gradient
+    std::vector<Tensor<Dim>> correction_;    // per particle, Bonet-Lok's A^-T (identity without correction)
     bool accelerationValid_ = false;
+    std::size_t builds_ = 0;
+    double lastExternalPower_ = 0;  // for the trapezoidal load work
 };
 
 extern template class SolidSolver<2>;
