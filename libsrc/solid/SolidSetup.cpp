@@ -70,7 +70,9 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
     SolidContact& c = scene.contact;
     c.enabled = contact->getChoice("type", {"penalty", "none"}) == "penalty";
     if (!c.enabled) return;
-    c.distance = contact->getOrDefault<double>("distance", dx, greaterThan(0));
+    const Entry* distance = contact->findEntry("distance");
+    if (distance && distance->startsWithWord("auto")) contact->markUsed("distance");  // auto: one particle spacing
+    c.distance = distance && !distance->startsWithWord("auto") ? contact->get<double>("distance", greaterThan(0)) : dx;
     c.stiffnessFactor = contact->getOrDefault<double>("stiffness", 1.0, greaterThan(0));
     c.dampingRatio = contact->getOrDefault<double>("damping", 0.1, between(0, 1));
     c.friction = contact->getOrDefault<double>("friction", 0.0, atLeast(0));

@@ -94,6 +94,8 @@ void SolidSolver<Dim>::sortParticles() {
     const std::size_t n = p.size();
     gradU_.assign(n, Tensor<Dim>::Zero());
     correction_.assign(n, Tensor<Dim>::Identity());
+    aVisc_.assign(n, Vec<Dim>::Zero());  // recomputed before the next use (the sort reorders the particles)
+    aContact_.assign(scene_.contact.enabled ? n : 0, Vec<Dim>::Zero());
     xBuilt_.resize(n * Dim);
     for (std::size_t i = 0; i < n; ++i)
         for (int d = 0; d < Dim; ++d) xBuilt_[i * Dim + d] = p.x(d)[i];
@@ -146,6 +148,11 @@ void SolidSolver<Dim>::sortParticles() {
     pack(own, ownShift, start_, nbr_, shift_);
     pack(other, otherShift, contactStart_, contactNbr_, contactShift_);
     gradW_.resize(nbr_.size());
+    mu_.assign(nbr_.size(), 0.0);
+    constrained_.clear();
+    const auto& constraint = p.intField("constraint").values;
+    for (std::size_t i = 0; i < n; ++i)
+        if (constraint[i] >= 0) constrained_.push_back(i);
     artificialStressW_.resize(scene_.numerics.artificialStressEpsilon > 0 ? nbr_.size() : 0);
     ++builds_;
 }
@@ -155,7 +162,10 @@ void SolidSolver<Dim>::rebuildIfMoved() {
     const auto& p = scene_.particles;
     const double limit2 = 0.25 * skin_ * skin_;
     double worst = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static) reduction(max : worst)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
         double r2 = 0;
         for (int d = 0; d < Dim; ++d) {
             const double dd = p.x(d)[i] - xBuilt_[i * Dim + d];
@@ -176,11 +186,14 @@ void SolidSolver<Dim>::computeVelocityGradient() {
     const double h = scene_.numerics.h;
     const bool correct = scene_.numerics.kernelGradientCorrection;
     const bool artificialStress = !artificialStressW_.empty();
+    const bool viscosity = scene_.numerics.alpha > 0 || scene_.numerics.beta > 0;
     const double wDx = Kernel::W(scene_.numerics.dx, h);
     const int nExp = scene_.numerics.artificialStressExponent;
-    std::vector<double> V(p.size());
-    for (std::size_t j = 0; j < p.size(); ++j) V[j] = m(j) / rho(j);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+    std::vector<double>& V = volume_;
+    V.resize(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t j = 0; j < n; ++j) V[j] = m(j) / rho(j);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
@@ -194,7 +207,13 @@ void SolidSolver<Dim>::computeVelocityGradient() {
             const Vec<Dim> gradW = rij * Kernel::gradFactor(r, h);  // zero beyond the support
             gradW_[k] = gradW;
             if (artificialStress) artificialStressW_[k] = std::pow(Kernel::W(r, h) / wDx, nExp);
-            L += V[j] * (vecAt<Dim>(u, j) - ui) * gradW.transpose();
+            const Vec<Dim> uji = vecAt<Dim>(u, j) - ui;
+            L += V[j] * uji * gradW.transpose();
+            // Monaghan's mu_ij for the viscosity, from the same velocities the momentum sum will see.
+            if (viscosity) {
+                const double vr = -uji.dot(rij);
+                mu_[k] = vr < 0 ? h * vr / (rij.squaredNorm() + 0.01 * h * h) : 0.0;
+            }
             if (correct) A -= V[j] * rij * gradW.transpose();
         }
         // A = I for a full, regular neighbourhood; a particle with too few neighbours keeps the plain gradient.
@@ -211,7 +230,7 @@ void SolidSolver<Dim>::computeVelocityGradient() {
 
 template <int Dim>
 template <bool Periodic>
-void SolidSolver<Dim>::addContactForces(std::vector<double>& contactPower) {
+void SolidSolver<Dim>::addContactForces() {
     auto& p = scene_.particles;
     const Field& u = p.field("velocity");
     const Field& m = p.field("mass");
@@ -249,93 +268,109 @@ void SolidSolver<Dim>::addContactForces(std::vector<double>& contactPower) {
                 f -= c.friction * fn / std::sqrt(vt.squaredNorm() + c.slipVelocity * c.slipVelocity) * vt;
             }
         }
-        for (int dd = 0; dd < Dim; ++dd) a(i, dd) += f[dd] / m(i);
-        contactPower[i] = f.dot(ui);
+        aContact_[i] = f / m(i);
+        for (int dd = 0; dd < Dim; ++dd) a(i, dd) += aContact_[i][dd];
     }
 }
 
 template <int Dim>
 template <class Kernel, bool Periodic>
-void SolidSolver<Dim>::computeAcceleration(double dt) {
+void SolidSolver<Dim>::computeAcceleration() {
     auto& p = scene_.particles;
-    const Field& u = p.field("velocity");
     const Field& rho = p.field("density");
     const Field& m = p.field("mass");
     Field& a = p.field("acceleration");
     Field& reaction = p.field("constraintForce");
-    const auto& constraint = p.intField("constraint").values;
     const auto& material = p.intField("material").values;
     const StressField<Dim> stress = StressField<Dim>::bind(p);
-    const double h = scene_.numerics.h, alpha = scene_.numerics.alpha, beta = scene_.numerics.beta;
+    const double alpha = scene_.numerics.alpha, beta = scene_.numerics.beta;
     const bool viscosity = alpha > 0 || beta > 0;
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     // sigma/rho^2 and the sound speed once per particle rather than per pair.
-    std::vector<Tensor<Dim>> sOverRho2(p.size());
-    std::vector<double> c(p.size());
     const double eps = scene_.numerics.artificialStressEpsilon;
-    std::vector<Tensor<Dim>> R(eps > 0 ? p.size() : 0);
-    for (std::size_t i = 0; i < R.size(); ++i) {
-        const Tensor<Dim> sigma = stress.get(i).template topLeftCorner<Dim, Dim>();
-        Eigen::SelfAdjointEigenSolver<Tensor<Dim>> principal;
-        principal.computeDirect(sigma);  // closed form for 2x2 and 3x3
-        Vec<Dim> r = Vec<Dim>::Zero();
-        for (int d = 0; d < Dim; ++d)
-            if (principal.eigenvalues()[d] > 0) r[d] = -eps * principal.eigenvalues()[d] / (rho(i) * rho(i));
-        R[i] = principal.eigenvectors() * r.asDiagonal() * principal.eigenvectors().transpose();
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        // sigma_i / rho_i^2 times the correction: (sigma_i B_i + sigma_j B_j) grad W stays antisymmetric in i, j.
-        sOverRho2[i] = stress.get(i).template topLeftCorner<Dim, Dim>() * correction_[i] / (rho(i) * rho(i));
-        const auto& mat = scene_.materials[static_cast<std::size_t>(material[i])];
-        c[i] = std::sqrt(mat.model->elastic().pWaveModulus() / rho(i));
-    }
-    std::vector<double> viscousPower(p.size(), 0.0), contactPower(p.size(), 0.0);
+    std::vector<Tensor<Dim>>& R = principalR_;
+    R.resize(eps > 0 ? p.size() : 0);
+    sOverRho2_.resize(p.size());
+    c_.resize(p.size());
+    std::vector<Tensor<Dim>>& sOverRho2 = sOverRho2_;
+    std::vector<double>& c = c_;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
-        const Vec<Dim> xi = position(i);
-        const Vec<Dim> ui = vecAt<Dim>(u, i);
+        const Tensor<Dim> sigma = stress.get(i).template topLeftCorner<Dim, Dim>();
+        if (eps > 0) {
+            Eigen::SelfAdjointEigenSolver<Tensor<Dim>> principal;
+            principal.computeDirect(sigma);  // closed form for 2x2 and 3x3
+            Vec<Dim> r = Vec<Dim>::Zero();
+            for (int d = 0; d < Dim; ++d)
+                if (principal.eigenvalues()[d] > 0) r[d] = -eps * principal.eigenvalues()[d] / (rho(i) * rho(i));
+            R[i] = principal.eigenvectors() * r.asDiagonal() * principal.eigenvectors().transpose();
+        }
+        // sigma_i / rho_i^2 times the correction: (sigma_i B_i + sigma_j B_j) grad W stays antisymmetric in i, j.
+        sOverRho2[i] = sigma * correction_[i] / (rho(i) * rho(i));
+        const auto& mat = scene_.materials[static_cast<std::size_t>(material[i])];
+        c[i] = std::sqrt(mat.model->elastic().pWaveModulus() / rho(i));
+    }
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        const Tensor<Dim> Si = sOverRho2[i];
         Vec<Dim> ai = Vec<Dim>::Zero(), aVisc = Vec<Dim>::Zero();
         for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
             const std::size_t j = nbr_[k];
             const Vec<Dim>& gradW = gradW_[k];
-            Vec<Dim> f = (sOverRho2[i] + sOverRho2[j]) * gradW;
+            Vec<Dim> f = (Si + sOverRho2[j]) * gradW;
             if (eps > 0) f += artificialStressW_[k] * (R[i] + R[j]) * gradW;
-            if (viscosity) {
-                const Vec<Dim> rij = pairVector<Periodic>(xi, j, Periodic ? shift_[k] : 13);
-                const double vr = (ui - vecAt<Dim>(u, j)).dot(rij);
-                if (vr < 0) {
-                    const double mu = h * vr / (rij.squaredNorm() + 0.01 * h * h);
-                    const double pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho(i) + rho(j)));
-                    aVisc -= m(j) * pi * gradW;
-                }
-            }
             ai += m(j) * f;
+            if (viscosity) {
+                const double mu = mu_[k];
+                const double pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho(i) + rho(j)));
+                aVisc -= m(j) * pi * gradW;
+            }
         }
         ai += aVisc;
         for (int d = 0; d < Dim; ++d) a(i, d) = ai[d];
-        viscousPower[i] = m(i) * aVisc.dot(ui);
+        aVisc_[i] = aVisc;
     }
-    if (scene_.contact.enabled) addContactForces<Periodic>(contactPower);
-    // The reaction on constrained particles, and the power the constraints put in: -sum_c m_c u_c . a_c.
-    double external = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (constraint[i] < 0) continue;
+    if (scene_.contact.enabled) {
+        std::fill(aContact_.begin(), aContact_.end(), Vec<Dim>::Zero());
+        addContactForces<Periodic>();
+    }
+    // The reaction on constrained particles (the force the rest exerts on them).
+    for (const std::size_t i : constrained_) {
         Vec<Dim> ai = vecAt<Dim>(a, i);
-        for (int d = 0; d < Dim; ++d) reaction(i, d) = m(i) * ai[d];
-        external -= m(i) * ai.dot(vecAt<Dim>(u, i));
+        for (int d = 0; d < Dim; ++d) {
+            reaction(i, d) = m(i) * ai[d];
+            a(i, d) = 0;  // the constraint holds the velocity; a kick must not move it
+        }
     }
-    // Rectangle rule at the velocities the forces were evaluated with (the mid-step ones in kick-drift-kick).
-    double viscous = 0, contact = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        viscous += viscousPower[i];
-        contact += contactPower[i];
-    }
-    auto& e = scene_.energy;
-    e.viscous -= dt * viscous;
-    e.contact -= dt * contact;
-    e.external += dt * external;
     accelerationValid_ = true;
+}
+
+template <int Dim>
+void SolidSolver<Dim>::accumulateWork(double weight) {
+    // The work of a force over a step is dt u_mean . f; each force evaluation is paired with the velocities on
+    // either side of it, weight dt/2 each (kick-drift-kick: u_{n-1/2} and u_{n+1/2}; forward Euler: u_n and
+    // u_{n+1}), which is what makes the sum match the kinetic energy the integrator actually produces.
+    const auto& p = scene_.particles;
+    const Field& u = p.field("velocity");
+    const Field& m = p.field("mass");
+    const Field& reaction = p.field("constraintForce");
+    const bool contact = scene_.contact.enabled;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+    double viscous = 0, contactPower = 0, external = 0;
+#pragma omp parallel for schedule(static) reduction(+ : viscous, contactPower)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        const Vec<Dim> ui = vecAt<Dim>(u, i);
+        viscous += m(i) * aVisc_[i].dot(ui);
+        if (contact) contactPower += m(i) * aContact_[i].dot(ui);
+    }
+    for (const std::size_t i : constrained_) external -= vecAt<Dim>(reaction, i).dot(vecAt<Dim>(u, i));
+    auto& e = scene_.energy;
+    e.viscous -= weight * viscous;
+    e.contact -= weight * contactPower;
+    e.external += weight * external;
 }
 
 template <int Dim>
@@ -386,8 +421,7 @@ void SolidSolver<Dim>::applyConstraints(double t) {
     for (std::size_t k = 0; k < v.size(); ++k) v[k] = scene_.prescribed[k].at(t);
     // The kinetic energy the prescribed motion gives the constrained particles is work of the loading too.
     double kineticChange = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (constraint[i] < 0) continue;
+    for (const std::size_t i : constrained_) {
         const Vec<Dim> ui = constraint[i] == 0 ? Vec<Dim>::Zero() : v[static_cast<std::size_t>(constraint[i] - 1)];
         kineticChange += 0.5 * m(i) * (ui.squaredNorm() - vecAt<Dim>(u, i).squaredNorm());
         for (int d = 0; d < Dim; ++d) {
@@ -403,11 +437,15 @@ void SolidSolver<Dim>::drift(double dt) {
     auto& p = scene_.particles;
     const Field& u = p.field("velocity");
     Field& disp = p.field("displacement");
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     for (int d = 0; d < Dim; ++d) {
         double* x = p.x(d);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            x[i] += dt * u(i, d);
-            disp(i, d) += dt * u(i, d);
+        const double* ud = u.data(d);
+        double* s = disp.data(d);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            x[i] += dt * ud[i];
+            s[i] += dt * ud[i];
         }
     }
 }
@@ -417,14 +455,31 @@ void SolidSolver<Dim>::kick(double dt) {
     auto& p = scene_.particles;
     Field& u = p.field("velocity");
     const Field& a = p.field("acceleration");
-    for (int d = 0; d < Dim; ++d)
-        for (std::size_t i = 0; i < p.size(); ++i) u(i, d) += dt * a(i, d);
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+    for (int d = 0; d < Dim; ++d) {
+        double* ud = u.data(d);
+        const double* ad = a.data(d);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) ud[i] += dt * ad[i];
+    }
 }
 
 template <int Dim>
 void SolidSolver<Dim>::checkFinite(double t) const {
     const auto& p = scene_.particles;
     const Field& u = p.field("velocity");
+    // A cheap parallel test first; the loop that names the particle runs only after a failure.
+    bool finite = true;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+    for (int d = 0; d < Dim; ++d) {
+        const double* x = p.x(d);
+        const double* ud = u.data(d);
+        double sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum)
+        for (std::ptrdiff_t i = 0; i < n; ++i) sum += x[i] * 0.0 + ud[i] * 0.0;
+        finite = finite && std::isfinite(sum);
+    }
+    if (finite) return;
     for (std::size_t i = 0; i < p.size(); ++i)
         for (int d = 0; d < Dim; ++d)
             if (!std::isfinite(u(i, d)) || !std::isfinite(p.x(d)[i])) {
@@ -444,26 +499,30 @@ void SolidSolver<Dim>::step(double dt, double t) {
                 // The seed: every rate from the state at t, then rho, u, sigma and x advanced together.
                 applyConstraints(t);
                 computeVelocityGradient<K, Periodic>();
-                computeAcceleration<K, Periodic>(dt);
+                computeAcceleration<K, Periodic>();
+                accumulateWork(0.5 * dt);
                 updateStressAndDensity(dt);
                 drift(dt);
                 kick(dt);
                 applyConstraints(t + dt);
+                accumulateWork(0.5 * dt);
             } else {
                 // Kick-drift-kick: the strain rate is evaluated from the mid-step velocity at the new positions,
                 // the force from the new stress (the explicit central-difference scheme of FE codes).
                 if (!accelerationValid_) {
                     applyConstraints(t);
                     computeVelocityGradient<K, Periodic>();  // the kernel gradients and Bonet-Lok's correction
-                    computeAcceleration<K, Periodic>(0.0);
+                    computeAcceleration<K, Periodic>();
                 }
                 kick(0.5 * dt);
                 applyConstraints(t + 0.5 * dt);
+                accumulateWork(0.5 * dt);
                 drift(dt);
                 rebuildIfMoved();
                 computeVelocityGradient<K, Periodic>();
                 updateStressAndDensity(dt);
-                computeAcceleration<K, Periodic>(dt);
+                computeAcceleration<K, Periodic>();
+                accumulateWork(0.5 * dt);
                 kick(0.5 * dt);
                 applyConstraints(t + dt);
             }

@@ -43,9 +43,10 @@ private:
     template <class Kernel, bool Periodic>
     void computeVelocityGradient();
     template <class Kernel, bool Periodic>
-    void computeAcceleration(double dt);
+    void computeAcceleration();
     template <bool Periodic>
-    void addContactForces(std::vector<double>& contactPower);
+    void addContactForces();
+    void accumulateWork(double weight);
     void updateStressAndDensity(double dt);
     void applyConstraints(double t);
     void drift(double dt);
@@ -71,11 +72,16 @@ private:
     std::vector<double> xBuilt_;             // positions at the last build, Dim per particle
     std::vector<Vec<Dim>> gradW_;            // per listed pair, at the current positions
     std::vector<double> artificialStressW_;  // per listed pair, (W_ij / W(dx))^n, with artificial stress only
-    std::vector<Tensor<Dim>> gradU_;         // per particle, the last velocity gradient
-    std::vector<Tensor<Dim>> correction_;    // per particle, Bonet-Lok's A^-T (identity without correction)
+    std::vector<double> mu_;                 // per listed pair, Monaghan's mu_ij (0 for separating pairs)
+    std::vector<std::size_t> constrained_;   // clamped and prescribed particles
+    // Scratch per particle, kept to avoid reallocation every step.
+    std::vector<double> volume_, c_;
+    std::vector<Tensor<Dim>> sOverRho2_, principalR_;
+    std::vector<Vec<Dim>> aVisc_, aContact_;  // the viscous and contact parts of the last acceleration
+    std::vector<Tensor<Dim>> gradU_;          // per particle, the last velocity gradient
+    std::vector<Tensor<Dim>> correction_;     // per particle, Bonet-Lok's A^-T (identity without correction)
     bool accelerationValid_ = false;
     std::size_t builds_ = 0;
-    double lastExternalPower_ = 0;  // for the trapezoidal load work
 };
 
 extern template class SolidSolver<2>;

@@ -29,12 +29,11 @@ struct CubicSpline {
     static double gradFactor(double r, double h) {
         const double q = r / h;
         const double s = sigma / (hPow(h) * h * h);
-        if (q < 1.0) return s * (-3.0 + 2.25 * q);
-        if (q < 2.0) {
-            const double t = 2.0 - q;
-            return s * (-0.75 * t * t / q);
-        }
-        return 0.0;
+        // Both branches computed and one selected: the pair loops then have no unpredictable branch here
+        // (q < 1 holds for about a third of the pairs, at random).
+        const double t = q < 2.0 ? 2.0 - q : 0.0;
+        const double outer = -0.75 * t * t / (q > 0.0 ? q : 1.0);
+        return s * (q < 1.0 ? -3.0 + 2.25 * q : outer);
     }
 
 private:
