@@ -194,28 +194,61 @@ void SolidSolver<Dim>::computeVelocityGradient() {
     V.resize(p.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t j = 0; j < n; ++j) V[j] = m(j) / rho(j);
+    // Raw pointers: the stores into the per-pair arrays would otherwise make the compiler reload every field's
+    // address on each pair (it cannot tell they do not alias).
+    std::array<const double*, Dim> X, U;
+    for (int d = 0; d < Dim; ++d) {
+        X[d] = p.x(d);
+        U[d] = u.data(d);
+    }
+    const double* __restrict Vp = V.data();
+    const std::uint32_t* __restrict nb = nbr_.data();
+    const std::uint32_t* __restrict first = start_.data();
+    const std::uint8_t* __restrict shift = shift_.data();
+    Vec<Dim>* __restrict gw = gradW_.data();
+    double* __restrict mu = mu_.data();
+    double* __restrict asw = artificialStressW_.data();
+    const double h2 = 0.01 * h * h;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
-        const Vec<Dim> xi = position(i);
-        const Vec<Dim> ui = vecAt<Dim>(u, i);
-        Tensor<Dim> L = Tensor<Dim>::Zero(), A = Tensor<Dim>::Zero();
-        for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-            const std::size_t j = nbr_[k];
-            const Vec<Dim> rij = pairVector<Periodic>(xi, j, Periodic ? shift_[k] : 13);
-            const double r = std::sqrt(rij.squaredNorm());
-            const Vec<Dim> gradW = rij * Kernel::gradFactor(r, h);  // zero beyond the support
-            gradW_[k] = gradW;
-            if (artificialStress) artificialStressW_[k] = std::pow(Kernel::W(r, h) / wDx, nExp);
-            const Vec<Dim> uji = vecAt<Dim>(u, j) - ui;
-            L += V[j] * uji * gradW.transpose();
-            // Monaghan's mu_ij for the viscosity, from the same velocities the momentum sum will see.
-            if (viscosity) {
-                const double vr = -uji.dot(rij);
-                mu_[k] = vr < 0 ? h * vr / (rij.squaredNorm() + 0.01 * h * h) : 0.0;
-            }
-            if (correct) A -= V[j] * rij * gradW.transpose();
+        double xi[Dim], ui[Dim], Ld[Dim][Dim] = {}, Ad[Dim][Dim] = {};
+        for (int d = 0; d < Dim; ++d) {
+            xi[d] = X[d][i];
+            ui[d] = U[d][i];
         }
+        for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+            const std::size_t j = nb[k];
+            double r[Dim], du[Dim], g[Dim], r2 = 0, vr = 0;
+            for (int d = 0; d < Dim; ++d) {
+                r[d] = xi[d] - X[d][j];
+                if constexpr (Periodic) r[d] -= shifts_[shift[k]][d];
+                r2 += r[d] * r[d];
+            }
+            const double rr = std::sqrt(r2);
+            const double gf = Kernel::gradFactor(rr, h);  // zero beyond the support
+            const double vj = Vp[j];
+            for (int d = 0; d < Dim; ++d) {
+                g[d] = r[d] * gf;
+                gw[k][d] = g[d];
+                du[d] = U[d][j] - ui[d];
+                vr -= du[d] * r[d];
+            }
+            for (int a = 0; a < Dim; ++a)
+                for (int b = 0; b < Dim; ++b) Ld[a][b] += vj * du[a] * g[b];
+            // Monaghan's mu_ij for the viscosity, from the same velocities the momentum sum will see.
+            if (viscosity) mu[k] = h * std::fmin(vr, 0.0) / (r2 + h2);  // 0 for separating pairs, no branch
+            if (artificialStress) asw[k] = std::pow(Kernel::W(rr, h) / wDx, nExp);
+            if (correct)
+                for (int a = 0; a < Dim; ++a)
+                    for (int b = 0; b < Dim; ++b) Ad[a][b] -= vj * r[a] * g[b];
+        }
+        Tensor<Dim> L, A;
+        for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b) {
+                L(a, b) = Ld[a][b];
+                A(a, b) = Ad[a][b];
+            }
         // A = I for a full, regular neighbourhood; a particle with too few neighbours keeps the plain gradient.
         if (correct && std::abs(A.determinant()) > 1e-3) {
             const Tensor<Dim> Ainv = A.inverse();
@@ -311,26 +344,47 @@ void SolidSolver<Dim>::computeAcceleration() {
         const auto& mat = scene_.materials[static_cast<std::size_t>(material[i])];
         c[i] = std::sqrt(mat.model->elastic().pWaveModulus() / rho(i));
     }
+    const double* __restrict mp = m.data();
+    const double* __restrict rhop = rho.data();
+    const double* __restrict cp = c.data();
+    const std::uint32_t* __restrict nb = nbr_.data();
+    const std::uint32_t* __restrict first = start_.data();
+    const Vec<Dim>* __restrict gw = gradW_.data();
+    const double* __restrict mup = mu_.data();
+    const Tensor<Dim>* __restrict S = sOverRho2.data();
+    std::array<double*, Dim> Ap;
+    for (int d = 0; d < Dim; ++d) Ap[d] = a.data(d);
+    Vec<Dim>* __restrict av = aVisc_.data();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
-        const Tensor<Dim> Si = sOverRho2[i];
-        Vec<Dim> ai = Vec<Dim>::Zero(), aVisc = Vec<Dim>::Zero();
-        for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-            const std::size_t j = nbr_[k];
-            const Vec<Dim>& gradW = gradW_[k];
-            Vec<Dim> f = (Si + sOverRho2[j]) * gradW;
-            if (eps > 0) f += artificialStressW_[k] * (R[i] + R[j]) * gradW;
-            ai += m(j) * f;
+        const Tensor<Dim> Si = S[i];
+        double ai[Dim] = {}, aVisc[Dim] = {};
+        const double ci = cp[i], rhoi = rhop[i];
+        for (std::uint32_t k = first[i]; k < first[i + 1]; ++k) {
+            const std::size_t j = nb[k];
+            const Vec<Dim>& g = gw[k];
+            const Tensor<Dim>& Sj = S[j];
+            const double mj = mp[j];
+            for (int a2 = 0; a2 < Dim; ++a2) {
+                double f = 0;
+                for (int b = 0; b < Dim; ++b) f += (Si(a2, b) + Sj(a2, b)) * g[b];
+                ai[a2] += mj * f;
+            }
+            if (eps > 0) {
+                const Vec<Dim> f = artificialStressW_[k] * (R[i] + R[j]) * g;
+                for (int d = 0; d < Dim; ++d) ai[d] += mj * f[d];
+            }
             if (viscosity) {
-                const double mu = mu_[k];
-                const double pi = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / (0.5 * (rho(i) + rho(j)));
-                aVisc -= m(j) * pi * gradW;
+                const double mu = mup[k];
+                const double pi = (-alpha * 0.5 * (ci + cp[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhop[j]));
+                for (int d = 0; d < Dim; ++d) aVisc[d] -= mj * pi * g[d];
             }
         }
-        ai += aVisc;
-        for (int d = 0; d < Dim; ++d) a(i, d) = ai[d];
-        aVisc_[i] = aVisc;
+        for (int d = 0; d < Dim; ++d) {
+            Ap[d][i] = ai[d] + aVisc[d];
+            av[i][d] = aVisc[d];
+        }
     }
     if (scene_.contact.enabled) {
         std::fill(aContact_.begin(), aContact_.end(), Vec<Dim>::Zero());

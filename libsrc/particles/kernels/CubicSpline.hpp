@@ -1,6 +1,7 @@
 #pragma once
 // Monaghan's M4 cubic B-spline, support 2h. The oldest SPH kernel; kept for comparison with published results
 // (it is prone to pairing instability at large neighbour counts, where Wendland kernels are preferred).
+#include <cmath>
 #include <numbers>
 
 namespace op {
@@ -27,13 +28,15 @@ struct CubicSpline {
 
     // (dW/dr)/r, finite at r = 0 because dW/dq vanishes linearly there.
     static double gradFactor(double r, double h) {
-        const double q = r / h;
+        const double q = r * (1.0 / h);  // 1/h is loop-invariant in a pair loop: a multiply instead of a divide
         const double s = sigma / (hPow(h) * h * h);
-        // Both branches computed and one selected: the pair loops then have no unpredictable branch here
-        // (q < 1 holds for about a third of the pairs, at random).
-        const double t = q < 2.0 ? 2.0 - q : 0.0;
-        const double outer = -0.75 * t * t / (q > 0.0 ? q : 1.0);
-        return s * (q < 1.0 ? -3.0 + 2.25 * q : outer);
+        // Both pieces computed and blended arithmetically, so the pair loops have no unpredictable branch here
+        // (q < 1 holds for about a third of the pairs, at random); the outer piece is evaluated at q >= 1 only.
+        const double inner = -3.0 + 2.25 * q;
+        const double t = std::fmax(2.0 - q, 0.0);
+        const double outer = -0.75 * t * t / std::fmax(q, 1.0);
+        const double isInner = q < 1.0 ? 1.0 : 0.0;
+        return s * (outer + isInner * (inner - outer));
     }
 
 private:
