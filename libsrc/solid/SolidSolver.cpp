@@ -166,7 +166,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
         MaterialState s;
         s.stress = jaumannRotated(stress.get(i), W, dt);
         if (model.plastic()) s.plasticStrain = (*plasticStrain)(i);
-        model.update(D * dt, s);
+        model.update(D * dt, dt, s);
         stress.set(i, s.stress);
         if (model.plastic()) {
             (*plasticStrain)(i) = s.plasticStrain;

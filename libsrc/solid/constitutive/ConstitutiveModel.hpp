@@ -3,8 +3,12 @@
 //   linearElastic                         Hooke's law in rate form
 //   vonMises { integration radialReturn; }  J2 plasticity, multi-linear isotropic hardening, radial return (default)
 //   vonMises { integration marcalDp; }      the same, by the seed's Dp-matrix method with Marcal's factor m
+//   vonMises { ... rateDependence { type cowperSymonds; D 6500; q 4; } }
+//                                           either integration with a strain-rate dependent (Cowper-Symonds) yield
+//                                           stress sigma_y,static(epsbar_p) (1 + (rate/D)^(1/q)); absent: rate
+//                                           independent (VonMisesPlasticity.hpp)
 // The solver applies the Jaumann rotation to the stress first; update() then adds the response to the strain
-// increment, so the models are plain functions of (state, increment) and are tested on strain paths alone.
+// increment, so the models are plain functions of (state, increment, dt) and are tested on strain paths alone.
 #include <limits>
 #include <memory>
 #include <string>
@@ -25,8 +29,9 @@ public:
     // False for an elastic-only model: the solver then neither runs a plasticity update nor stores plastic fields.
     virtual bool plastic() const = 0;
     virtual double yieldStress(double /*plasticStrain*/) const { return std::numeric_limits<double>::infinity(); }
-    // Adds the response to the symmetric strain increment de (strain rate times dt) to the state.
-    virtual void update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const = 0;
+    // Adds the response to the symmetric strain increment de = D dt to the state. dt gives the strain rate de / dt to
+    // rate-dependent models; the others ignore it.
+    virtual void update(const Eigen::Matrix3d& strainIncrement, double dt, MaterialState& state) const = 0;
 
     const ElasticConstants& elastic() const { return elastic_; }
 

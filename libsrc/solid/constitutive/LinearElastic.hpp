@@ -11,7 +11,7 @@ public:
 
     std::string name() const override { return "linearElastic"; }
     bool plastic() const override { return false; }
-    void update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const override {
+    void update(const Eigen::Matrix3d& strainIncrement, double /*dt*/, MaterialState& state) const override {
         state.stress += elastic().stressIncrement(strainIncrement);
         state.plasticFraction = 0;
     }

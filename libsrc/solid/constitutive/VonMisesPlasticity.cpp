@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace op {
 
@@ -18,22 +19,44 @@ std::unique_ptr<ConstitutiveModel> makeVonMises(const Dictionary& material) {
     const std::string integration = model.getChoice("integration", {"marcalDp", "radialReturn"}, "radialReturn");
     const ElasticConstants elastic = ElasticConstants::read(material);
     HardeningCurve hardening = HardeningCurve::read(model, "hardening");
-    if (integration == "marcalDp") return std::make_unique<VonMisesMarcalDp>(elastic, std::move(hardening));
-    return std::make_unique<VonMisesRadialReturn>(elastic, std::move(hardening));
+    const std::optional<CowperSymonds> rate = CowperSymonds::read(model);
+    if (integration == "marcalDp") return std::make_unique<VonMisesMarcalDp>(elastic, std::move(hardening), rate);
+    return std::make_unique<VonMisesRadialReturn>(elastic, std::move(hardening), rate);
 }
 
 const bool registered = ConstitutiveModelRegistry::add("vonMises", makeVonMises);
 
 }  // namespace
 
-void VonMisesRadialReturn::update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const {
+std::optional<CowperSymonds> CowperSymonds::read(const Dictionary& model) {
+    const Dictionary* dict = model.subDictPtr("rateDependence");
+    if (!dict) return std::nullopt;
+    dict->getChoice("type", {"cowperSymonds"});
+    return CowperSymonds{dict->get<double>("D", greaterThan(0)), dict->get<double>("q", greaterThan(0))};
+}
+
+double equivalentStrainRate(const Eigen::Matrix3d& strainIncrement, double dt) {
+    if (!(dt > 0)) return 0;
+    const Eigen::Matrix3d e = deviator(strainIncrement);
+    return std::sqrt(2.0 / 3.0 * e.cwiseProduct(e).sum()) / dt;
+}
+
+std::string VonMisesPlasticity::rateName() const {
+    if (!rateDependence_) return "";
+    std::ostringstream os;
+    os << " + Cowper-Symonds (D " << rateDependence_->D << " /s, q " << rateDependence_->q << ")";
+    return os.str();
+}
+
+void VonMisesRadialReturn::update(const Eigen::Matrix3d& strainIncrement, double dt, MaterialState& state) const {
     const double G = elastic().G;
     const double qOld = vonMisesStress(state.stress);
     const Eigen::Matrix3d trial = state.stress + elastic().stressIncrement(strainIncrement);
     const Eigen::Matrix3d sTrial = deviator(trial);
     const double qTrial = std::sqrt(1.5 * sTrial.cwiseProduct(sTrial).sum());
     double ep = state.plasticStrain;
-    const double yield = hardening().yieldStress(ep);
+    const double f = rateFactor(strainIncrement, dt);
+    const double yield = f * hardening().yieldStress(ep);
     if (qTrial <= yield) {
         state.stress = trial;
         state.plasticFraction = 0;
@@ -44,8 +67,8 @@ void VonMisesRadialReturn::update(const Eigen::Matrix3d& strainIncrement, Materi
     double dGamma = 0;
     for (;;) {
         const HardeningCurve::Segment& seg = hardening().segment(ep);
-        const double sy = seg.yieldStress + seg.rate * (ep - seg.strainBegin);
-        const double x = (qTrial - 3.0 * G * dGamma - sy) / (3.0 * G + seg.rate);
+        const double sy = f * (seg.yieldStress + seg.rate * (ep - seg.strainBegin));
+        const double x = (qTrial - 3.0 * G * dGamma - sy) / (3.0 * G + f * seg.rate);
         if (ep + x <= seg.strainEnd) {
             dGamma += x;
             ep += x;
@@ -59,13 +82,14 @@ void VonMisesRadialReturn::update(const Eigen::Matrix3d& strainIncrement, Materi
     state.plasticFraction = marcalFraction(qOld, qTrial, yield);
 }
 
-void VonMisesMarcalDp::update(const Eigen::Matrix3d& strainIncrement, MaterialState& state) const {
+void VonMisesMarcalDp::update(const Eigen::Matrix3d& strainIncrement, double dt, MaterialState& state) const {
     const double G = elastic().G;
     const Eigen::Matrix3d elasticStep = elastic().stressIncrement(strainIncrement);
     const double qOld = vonMisesStress(state.stress);
     const double qTrial = vonMisesStress(state.stress + elasticStep);
     double ep = state.plasticStrain;
-    const double yield = hardening().yieldStress(ep);
+    const double f = rateFactor(strainIncrement, dt);
+    const double yield = f * hardening().yieldStress(ep);
     // Elastic: below the yield surface after the increment, or unloading from it (a : De de <= 0).
     const bool unloading = qOld > 0 && (deviator(state.stress).cwiseProduct(strainIncrement).sum() <= 0);
     if (qTrial <= yield || (qOld >= yield && unloading)) {
@@ -77,7 +101,8 @@ void VonMisesMarcalDp::update(const Eigen::Matrix3d& strainIncrement, MaterialSt
     state.stress += (1.0 - m) * elasticStep;  // the elastic part takes the stress to the yield surface
     Eigen::Matrix3d remaining = m * strainIncrement;
     // Plastic part, sigma += (De - Dp) de. For von Mises De a = 2 G a and a^T De a = 3 G, so
-    // Dp de = 2 G a (2 G a : de) / (H' + 3 G) and d epsbar_p = 2 G a : de / (H' + 3 G).
+    // Dp de = 2 G a (2 G a : de) / (H' + 3 G) and d epsbar_p = 2 G a : de / (H' + 3 G), H' = f d sigma_y / d epsbar_p
+    // on the rate-scaled curve.
     // At a breakpoint of the table inside the increment the same Marcal split is made with the new H'.
     for (int pass = 0; pass < 64; ++pass) {
         const double q = vonMisesStress(state.stress);
@@ -85,7 +110,7 @@ void VonMisesMarcalDp::update(const Eigen::Matrix3d& strainIncrement, MaterialSt
         const Eigen::Matrix3d a = 1.5 / q * deviator(state.stress);
         const HardeningCurve::Segment& seg = hardening().segment(ep);
         const double projected = 2.0 * G * a.cwiseProduct(remaining).sum();
-        const double dEp = projected / (seg.rate + 3.0 * G);
+        const double dEp = projected / (f * seg.rate + 3.0 * G);
         if (dEp <= 0) {
             state.stress += elastic().stressIncrement(remaining);
             break;

@@ -111,11 +111,11 @@ TEST_CASE("radial return stays on the yield surface under non-proportional loadi
         Eigen::Matrix3d de = Eigen::Matrix3d::Zero();
         de(0, 0) = 1e-4;
         de(1, 1) = de(2, 2) = -0.5e-4;  // isochoric, so no lateral iteration is needed for a deviatoric check
-        for (int n = 0; n < 30; ++n) model->update(de, s);
+        for (int n = 0; n < 30; ++n) model->update(de, 1.0, s);
         REQUIRE(s.plasticStrain > 0);
         de.setZero();
         de(0, 1) = de(1, 0) = 2e-4;
-        for (int n = 0; n < 30; ++n) model->update(de, s);
+        for (int n = 0; n < 30; ++n) model->update(de, 1.0, s);
         drift[k++] = std::abs(vonMisesStress(s.stress) / model->yieldStress(s.plasticStrain) - 1);
     }
     CHECK(drift[0] < 1e-12);

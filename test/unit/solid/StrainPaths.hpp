@@ -62,6 +62,7 @@ inline double uniaxialStrainAnalytic(const std::vector<HardeningCurve::Row>& row
 
 struct PathPoint {
     double strain, stress, plasticFraction, plasticStrain;
+    double lateral;  // the lateral strain (eps_yy = eps_zz) of uniaxial stress; 0 in uniaxial strain
 };
 
 // Load to a, unload to b, reload to c (axial strain), in steps of size `step`.
@@ -79,10 +80,11 @@ inline std::vector<double> loadUnloadReload(double a, double b, double c, double
 }
 
 // Uniaxial stress along x: the lateral strains (equal by symmetry) are found by a secant iteration per step so that
-// sigma_yy = sigma_zz = 0.
-inline std::vector<PathPoint> driveUniaxialStress(const ConstitutiveModel& model, const std::vector<double>& axial) {
+// sigma_yy = sigma_zz = 0. dt is the time per step (only a rate-dependent model uses it).
+inline std::vector<PathPoint> driveUniaxialStress(const ConstitutiveModel& model, const std::vector<double>& axial,
+                                                  double dt = 1.0) {
     MaterialState state;
-    std::vector<PathPoint> out{{0, 0, 0, 0}};
+    std::vector<PathPoint> out{{0, 0, 0, 0, 0}};
     double lateral = 0;
     const double scale = model.elastic().E;
     for (std::size_t n = 1; n < axial.size(); ++n) {
@@ -92,7 +94,7 @@ inline std::vector<PathPoint> driveUniaxialStress(const ConstitutiveModel& model
             Eigen::Matrix3d de = Eigen::Matrix3d::Zero();
             de(0, 0) = dAxial;
             de(1, 1) = de(2, 2) = dLat;
-            model.update(de, s);
+            model.update(de, dt, s);
             return s;
         };
         double x0 = -model.elastic().nu * dAxial, x1 = -0.5 * dAxial;
@@ -106,20 +108,21 @@ inline std::vector<PathPoint> driveUniaxialStress(const ConstitutiveModel& model
         }
         state = trialState(x1);
         lateral += x1;
-        out.push_back({axial[n], state.stress(0, 0), state.plasticFraction, state.plasticStrain});
+        out.push_back({axial[n], state.stress(0, 0), state.plasticFraction, state.plasticStrain, lateral});
     }
     return out;
 }
 
 // Uniaxial strain along x in plane strain (eps_zz = 0) with eps_yy = 0 as well.
-inline std::vector<PathPoint> driveUniaxialStrain(const ConstitutiveModel& model, const std::vector<double>& axial) {
+inline std::vector<PathPoint> driveUniaxialStrain(const ConstitutiveModel& model, const std::vector<double>& axial,
+                                                  double dt = 1.0) {
     MaterialState state;
-    std::vector<PathPoint> out{{0, 0, 0, 0}};
+    std::vector<PathPoint> out{{0, 0, 0, 0, 0}};
     for (std::size_t n = 1; n < axial.size(); ++n) {
         Eigen::Matrix3d de = Eigen::Matrix3d::Zero();
         de(0, 0) = axial[n] - axial[n - 1];
-        model.update(de, state);
-        out.push_back({axial[n], state.stress(0, 0), state.plasticFraction, state.plasticStrain});
+        model.update(de, dt, state);
+        out.push_back({axial[n], state.stress(0, 0), state.plasticFraction, state.plasticStrain, 0});
     }
     return out;
 }
