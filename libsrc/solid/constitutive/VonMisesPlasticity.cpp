@@ -31,7 +31,7 @@ const bool registered = ConstitutiveModelRegistry::add("vonMises", makeVonMises)
 std::optional<CowperSymonds> CowperSymonds::read(const Dictionary& model) {
     const Dictionary* dict = model.subDictPtr("rateDependence");
     if (!dict) return std::nullopt;
-    dict->getChoice("type", {"cowperSymonds"});
+    dict->getChoice("type", {"cowperSymonds"});  // the one law so far: a misspelt or other type names it
     return CowperSymonds{dict->get<double>("D", greaterThan(0)), dict->get<double>("q", greaterThan(0))};
 }
 

@@ -17,11 +17,13 @@
 // halves the loss at 8 across. Monaghan's artificial stress (epsilon 0.3) makes it worse (-29.2 % at 4 across, h
 // 1.3 dx) and is off. Passing setting: 10 particles across, Wendland C2 with h = dx, Bonet-Lok: -4.5 %, a margin of
 // 0.5 % to the 5 % criterion (12 across: -3.6 % at twice the run time).
+// That resolution costs 13 s with -O2 on one thread and more than 15 min unoptimised (Debug), so the cantilever is a
+// validation (label "validation"), not a fast unit test.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "StrainPaths.hpp"
+#include "../StrainPaths.hpp"
 #include "solid/SolidSolver.hpp"
 #include "solid/constitutive/LinearElastic.hpp"
 
