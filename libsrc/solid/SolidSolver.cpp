@@ -179,12 +179,22 @@ void SolidSolver<Dim>::rebuildIfMoved() {
 template <int Dim>
 template <class Kernel, bool Periodic>
 void SolidSolver<Dim>::computeVelocityGradient() {
+    // The correction as a compile-time choice: without it the loop keeps 9 accumulators, not 18, in registers.
+    if (scene_.numerics.kernelGradientCorrection)
+        velocityGradientSum<Kernel, Periodic, true>();
+    else
+        velocityGradientSum<Kernel, Periodic, false>();
+}
+
+template <int Dim>
+template <class Kernel, bool Periodic, bool Correct>
+void SolidSolver<Dim>::velocityGradientSum() {
     auto& p = scene_.particles;
     const Field& u = p.field("velocity");
     const Field& rho = p.field("density");
     const Field& m = p.field("mass");
     const double h = scene_.numerics.h;
-    const bool correct = scene_.numerics.kernelGradientCorrection;
+    constexpr bool correct = Correct;
     const bool artificialStress = !artificialStressW_.empty();
     const bool viscosity = scene_.numerics.alpha > 0 || scene_.numerics.beta > 0;
     const double wDx = Kernel::W(scene_.numerics.dx, h);
@@ -237,9 +247,9 @@ void SolidSolver<Dim>::computeVelocityGradient() {
             for (int a = 0; a < Dim; ++a)
                 for (int b = 0; b < Dim; ++b) Ld[a][b] += vj * du[a] * g[b];
             // Monaghan's mu_ij for the viscosity, from the same velocities the momentum sum will see.
-            if (viscosity) mu[k] = h * std::fmin(vr, 0.0) / (r2 + h2);  // 0 for separating pairs, no branch
+            if (viscosity) mu[k] = h * std::min(vr, 0.0) / (r2 + h2);  // 0 for separating pairs, no branch
             if (artificialStress) asw[k] = std::pow(Kernel::W(rr, h) / wDx, nExp);
-            if (correct)
+            if constexpr (correct)
                 for (int a = 0; a < Dim; ++a)
                     for (int b = 0; b < Dim; ++b) Ad[a][b] -= vj * r[a] * g[b];
         }

@@ -42,6 +42,8 @@ public:
 private:
     template <class Kernel, bool Periodic>
     void computeVelocityGradient();
+    template <class Kernel, bool Periodic, bool Correct>
+    void velocityGradientSum();
     template <class Kernel, bool Periodic>
     void computeAcceleration();
     template <bool Periodic>

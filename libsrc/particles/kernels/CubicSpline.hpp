@@ -1,6 +1,7 @@
 #pragma once
 // Monaghan's M4 cubic B-spline, support 2h. The oldest SPH kernel; kept for comparison with published results
 // (it is prone to pairing instability at large neighbour counts, where Wendland kernels are preferred).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -33,8 +34,8 @@ struct CubicSpline {
         // Both pieces computed and blended arithmetically, so the pair loops have no unpredictable branch here
         // (q < 1 holds for about a third of the pairs, at random); the outer piece is evaluated at q >= 1 only.
         const double inner = -3.0 + 2.25 * q;
-        const double t = std::fmax(2.0 - q, 0.0);
-        const double outer = -0.75 * t * t / std::fmax(q, 1.0);
+        const double t = std::max(2.0 - q, 0.0);  // std::max is one instruction; std::fmax a libm call
+        const double outer = -0.75 * t * t / std::max(q, 1.0);
         const double isInner = q < 1.0 ? 1.0 : 0.0;
         return s * (outer + isInner * (inner - outer));
     }
