@@ -82,3 +82,60 @@ TEST_CASE("solid case: bad constraints and schemes are errors naming the key and
     CHECK_THAT(error("unused", goodConstraints, goodSchemes + "kernelGradientCorection bonetLok;\n"),
                Catch::Contains("kernelGradientCorrection"));
 }
+
+TEST_CASE("solid case: bodies group regions, contact needs two of them, bad bodies name the key", "[solid][setup]") {
+    auto read = [](const std::string& name, const std::string& extra) {
+        const auto dir = writeCase(name, goodConstraints + extra, goodSchemes);
+        std::string message;
+        SolidCaseSetup<2> setup;
+        try {
+            const auto dicts = SolidCaseDictionaries::read(dir);
+            setup = readSolidCase<2>(dicts);
+            dicts.checkUnused();
+        } catch (const InputError& e) {
+            message = e.what();
+        }
+        fs::remove_all(dir);
+        return std::make_pair(setup, message);
+    };
+    {
+        const auto [setup, message] = read("bodies",
+                                           "bodies { left { regions (clamp bar); } right { regions (grip); } }\n"
+                                           "contact { type penalty; friction 0.2; }\n");
+        CHECK(message.empty());
+        CHECK(setup.regionBody == std::vector<int>{0, 0, 1});
+        CHECK(setup.scene.contact.enabled);
+        CHECK(setup.scene.contact.distance == Approx(0.01));  // auto: one spacing
+        CHECK(setup.scene.contact.friction == Approx(0.2));
+    }
+    {
+        const auto [setup, message] = read("oneBody", "");
+        CHECK(message.empty());
+        CHECK(setup.regionBody == std::vector<int>{0, 0, 0});
+        CHECK_FALSE(setup.scene.contact.enabled);  // no contact search without bodies
+    }
+    CHECK_THAT(read("noContact", "bodies { a { regions (clamp bar); } b { regions (grip); } }\n").second,
+               Catch::Contains("contact { type penalty; }"));
+    CHECK_THAT(read("twice",
+                    "bodies { a { regions (clamp bar); } b { regions (bar grip); } }\n"
+                    "contact { type penalty; }\n")
+                   .second,
+               Catch::Contains("'bar' is already in body 'a'"));
+    CHECK_THAT(
+        read("missing", "bodies { a { regions (clamp); } b { regions (grip); } }\ncontact { type penalty; }\n").second,
+        Catch::Contains("'bar' is in no body"));
+    CHECK_THAT(read("unknown",
+                    "bodies { a { regions (clamp bar); } b { regions (grp); } }\n"
+                    "contact { type penalty; }\n")
+                   .second,
+               Catch::Contains("no region 'grp'") && Catch::Contains("clamp bar grip"));
+    CHECK_THAT(read("alone", "contact { type penalty; }\n").second, Catch::Contains("two or more"));
+    CHECK_THAT(
+        read("type", "bodies { a { regions (clamp bar); } b { regions (grip); } }\ncontact { type glue; }\n").second,
+        Catch::Contains("contact/type") && Catch::Contains("penalty"));
+    CHECK_THAT(read("key",
+                    "bodies { a { regions (clamp bar); } b { regions (grip); } }\n"
+                    "contact { type penalty; fricton 0.3; }\n")
+                   .second,
+               Catch::Contains("friction"));
+}
