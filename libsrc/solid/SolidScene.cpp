@@ -32,6 +32,9 @@ void initialiseSolidFields(SolidScene<Dim>& scene) {
     p.addField("density", FieldType::scalar);
     p.addField("mass", FieldType::scalar);
     p.addIntField("constraint", -1);
+    // With symmetry planes, the share of each particle in the model's totals (energy): 1/2 on one plane, 1/4 on
+    // two, so the sums are the full model's divided by the number of images.
+    if (!scene.symmetryPlanes.empty()) p.addField("symmetryWeight", FieldType::scalar, 1.0);
     p.addIntField("body");  // one body unless the case divides it
     if (scene.bodyNames.empty()) scene.bodyNames = {"solid"};
     const auto& material = p.intField("material").values;

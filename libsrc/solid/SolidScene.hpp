@@ -51,6 +51,15 @@ struct SolidContact {
     double slipVelocity = 1e-3;  // [m/s] below which friction is proportional to the slip (regularisation)
 };
 
+// A symmetry plane x_axis = position: the particles on one side stand for both; the sums see the mirror image of
+// every particle within reach of the plane (velocity and stress reflected), so a half (or quarter) model gives the
+// full model's symmetric solution. Particles on the plane (within 1 % of dx) are their own image and keep zero
+// normal velocity. Contact does not see images.
+struct SymmetryPlane {
+    int axis = 0;
+    double position = 0;
+};
+
 // Running totals for the energy budget (time integrals over the run; a few reductions per step).
 struct SolidEnergyTotals {
     double external = 0;  // work done by the prescribed-velocity and clamped particles on the rest
@@ -86,6 +95,7 @@ struct SolidScene {
     std::vector<std::string> bodyNames;    // by the int field "body"
     SolidNumerics numerics;
     SolidContact contact;
+    std::vector<SymmetryPlane> symmetryPlanes;
     SolidEnergyTotals energy;
 
     bool anyPlastic() const {

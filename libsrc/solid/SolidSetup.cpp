@@ -198,6 +198,20 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
                         return s;
                     }());
     readBodies(sp, regionNames, setup, dx);
+    if (const Dictionary* planes = sp.subDictPtr("symmetryPlanes")) {
+        for (const auto& e : planes->entries()) {
+            if (!e.isDict()) planes->failAt(e.keyword(), "each plane is a dictionary { normal x|y|z; position; }");
+            planes->markUsed(e.keyword());
+            const std::string normal = e.dict().getChoice(
+                "normal", Dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"});
+            scene.symmetryPlanes.push_back({normal[0] - 'x', e.dict().get<double>("position")});
+        }
+        if (scene.symmetryPlanes.size() > 3) planes->fail("at most one plane per axis");
+        for (std::size_t a = 0; a < scene.symmetryPlanes.size(); ++a)
+            for (std::size_t b = 0; b < a; ++b)
+                if (scene.symmetryPlanes[a].axis == scene.symmetryPlanes[b].axis)
+                    planes->fail("two symmetry planes with the same normal");
+    }
     return setup;
 }
 

@@ -7,6 +7,7 @@
 //                                                   times (t0 t1 ...); values ((u v [w]) ...); } }
 //                                     bodies { <body> { regions (r1 r2 ...); } }   (absent: one body of all regions)
 //                                     contact { type penalty | none; stiffness; damping; friction; distance; }
+//                                     symmetryPlanes { <name> { normal x | y | z; position; } }
 //   system/sphSchemes                 kernel { type; hdx; }  artificialViscosity { alpha; beta; }
 //                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
 //                                     neighbourSkin (m, default 0.1 h)

@@ -1,5 +1,6 @@
 #include "solid/SolidSolver.hpp"
 
+#include <bit>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -50,6 +51,10 @@ SolidSolver<Dim>::SolidSolver(SolidScene<Dim> scene, double /*startTime*/)
     if (scene_.contact.enabled && scene_.contact.distance + skin_ > cells_.searchRadius())
         throw InputError("the contact distance " + std::to_string(scene_.contact.distance) +
                          " m exceeds the kernel support");
+    if (!scene_.symmetryPlanes.empty() && scene_.box.anyPeriodic())
+        throw InputError("symmetry planes and periodic axes together are not supported");
+    if (!scene_.symmetryPlanes.empty() && scene_.numerics.artificialStressEpsilon > 0)
+        throw InputError("symmetry planes and the artificial stress together are not supported yet");
     // Image codes: 3^d digits of (shift + 1) per axis.
     for (int code = 0; code < 27; ++code) {
         int rest = code;
@@ -154,7 +159,77 @@ void SolidSolver<Dim>::sortParticles() {
     for (std::size_t i = 0; i < n; ++i)
         if (constraint[i] >= 0) constrained_.push_back(i);
     artificialStressW_.resize(scene_.numerics.artificialStressEpsilon > 0 ? nbr_.size() : 0);
+    buildMirrorList();
     ++builds_;
+}
+
+template <int Dim>
+void SolidSolver<Dim>::buildMirrorList() {
+    const auto& planes = scene_.symmetryPlanes;
+    auto& p = scene_.particles;
+    const std::size_t n = p.size();
+    mirrorStart_.assign(n + 1, 0);
+    mirrorNbr_.clear();
+    mirrorMask_.clear();
+    onPlane_.assign(planes.empty() ? 0 : n, 0);
+    if (planes.empty()) return;
+    const double rc = cells_.searchRadius(), rc2 = rc * rc, onPlane = 0.01 * scene_.numerics.dx;
+    const auto& body = p.intField("body").values;
+    // Which planes each particle lies on, and which it is within reach of.
+    std::vector<std::uint8_t> near(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t q = 0; q < planes.size(); ++q) {
+            const double d = std::abs(p.x(planes[q].axis)[i] - planes[q].position);
+            if (d < rc) near[i] |= std::uint8_t(1u << q);
+            if (d < onPlane) onPlane_[i] |= std::uint8_t(1u << q);
+        }
+    // For every combination of planes (the corner image of two planes too), the pairs (i, image of j) within reach;
+    // a particle on a plane of the combination is its own image there and is left out. Brute force over the
+    // particles near the planes: the list is rebuilt rarely.
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> lists(n);
+    const unsigned combinations = 1u << planes.size();
+    for (unsigned mask = 1; mask < combinations; ++mask) {
+        std::vector<std::size_t> slab;
+        for (std::size_t i = 0; i < n; ++i)
+            if ((near[i] & mask) == mask) slab.push_back(i);
+        for (const std::size_t j : slab) {
+            if (onPlane_[j] & mask) continue;
+            const Vec<Dim> xj = reflected(position(j), static_cast<std::uint8_t>(mask));
+            for (const std::size_t i : slab) {
+                if (body[i] != body[j]) continue;
+                if ((position(i) - xj).squaredNorm() < rc2)
+                    lists[i].emplace_back(static_cast<std::uint32_t>(j), static_cast<std::uint8_t>(mask));
+            }
+        }
+    }
+    Field& weight = scene_.particles.field("symmetryWeight");
+    for (std::size_t i = 0; i < n; ++i) weight(i) = 1.0 / double(1u << std::popcount(unsigned(onPlane_[i])));
+    for (std::size_t i = 0; i < n; ++i) mirrorStart_[i + 1] = mirrorStart_[i] + std::uint32_t(lists[i].size());
+    for (const auto& l : lists)
+        for (const auto& [j, mask] : l) {
+            mirrorNbr_.push_back(j);
+            mirrorMask_.push_back(mask);
+        }
+    mirrorGradW_.resize(mirrorNbr_.size());
+    mirrorMu_.assign(mirrorNbr_.size(), 0.0);
+}
+
+template <int Dim>
+Vec<Dim> SolidSolver<Dim>::reflected(Vec<Dim> x, std::uint8_t mask) const {
+    for (std::size_t q = 0; q < scene_.symmetryPlanes.size(); ++q)
+        if (mask & (1u << q)) {
+            const auto& plane = scene_.symmetryPlanes[q];
+            x[plane.axis] = 2.0 * plane.position - x[plane.axis];
+        }
+    return x;
+}
+
+template <int Dim>
+Vec<Dim> SolidSolver<Dim>::mirrorSigns(std::uint8_t mask) const {
+    Vec<Dim> s = Vec<Dim>::Ones();
+    for (std::size_t q = 0; q < scene_.symmetryPlanes.size(); ++q)
+        if (mask & (1u << q)) s[scene_.symmetryPlanes[q].axis] = -1.0;
+    return s;
 }
 
 template <int Dim>
@@ -249,6 +324,31 @@ void SolidSolver<Dim>::velocityGradientSum() {
             // Monaghan's mu_ij for the viscosity, from the same velocities the momentum sum will see.
             if (viscosity) mu[k] = h * std::min(vr, 0.0) / (r2 + h2);  // 0 for separating pairs, no branch
             if (artificialStress) asw[k] = std::pow(Kernel::W(rr, h) / wDx, nExp);
+            if constexpr (correct)
+                for (int a = 0; a < Dim; ++a)
+                    for (int b = 0; b < Dim; ++b) Ad[a][b] -= vj * r[a] * g[b];
+        }
+        // Images across symmetry planes: position and velocity reflected.
+        for (std::uint32_t k = mirrorStart_[i]; k < mirrorStart_[i + 1]; ++k) {
+            const std::size_t j = mirrorNbr_[k];
+            const Vec<Dim> sign = mirrorSigns(mirrorMask_[k]);
+            const Vec<Dim> xj = reflected(position(j), mirrorMask_[k]);
+            double r[Dim], du[Dim], g[Dim], r2 = 0, vr = 0;
+            for (int d = 0; d < Dim; ++d) {
+                r[d] = xi[d] - xj[d];
+                r2 += r[d] * r[d];
+            }
+            const double gf = Kernel::gradFactor(std::sqrt(r2), h);
+            const double vj = Vp[j];
+            for (int d = 0; d < Dim; ++d) {
+                g[d] = r[d] * gf;
+                mirrorGradW_[k][d] = g[d];
+                du[d] = sign[d] * U[d][j] - ui[d];
+                vr -= du[d] * r[d];
+            }
+            for (int a = 0; a < Dim; ++a)
+                for (int b = 0; b < Dim; ++b) Ld[a][b] += vj * du[a] * g[b];
+            if (viscosity) mirrorMu_[k] = h * std::min(vr, 0.0) / (r2 + h2);
             if constexpr (correct)
                 for (int a = 0; a < Dim; ++a)
                     for (int b = 0; b < Dim; ++b) Ad[a][b] -= vj * r[a] * g[b];
@@ -391,6 +491,28 @@ void SolidSolver<Dim>::computeAcceleration() {
                 for (int d = 0; d < Dim; ++d) aVisc[d] -= mj * pi * g[d];
             }
         }
+        // Images across symmetry planes: stress reflected, sigma'_ab = s_a s_b sigma_ab.
+        for (std::uint32_t k = mirrorStart_[i]; k < mirrorStart_[i + 1]; ++k) {
+            const std::size_t j = mirrorNbr_[k];
+            const Vec<Dim> sign = mirrorSigns(mirrorMask_[k]);
+            const Tensor<Dim> Sj = sign.asDiagonal() * S[j] * sign.asDiagonal();
+            const Vec<Dim>& g = mirrorGradW_[k];
+            const double mj = mp[j];
+            const Vec<Dim> f = (Si + Sj) * g;
+            for (int d = 0; d < Dim; ++d) ai[d] += mj * f[d];
+            if (viscosity) {
+                const double mu = mirrorMu_[k];
+                const double pi = (-alpha * 0.5 * (ci + cp[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhop[j]));
+                for (int d = 0; d < Dim; ++d) aVisc[d] -= mj * pi * g[d];
+            }
+        }
+        // On a plane the normal component vanishes by symmetry; set it exactly so round-off cannot move it off.
+        if (!onPlane_.empty() && onPlane_[i])
+            for (std::size_t q = 0; q < scene_.symmetryPlanes.size(); ++q)
+                if (onPlane_[i] & (1u << q)) {
+                    ai[scene_.symmetryPlanes[q].axis] = 0;
+                    aVisc[scene_.symmetryPlanes[q].axis] = 0;
+                }
         for (int d = 0; d < Dim; ++d) {
             Ap[d][i] = ai[d] + aVisc[d];
             av[i][d] = aVisc[d];
@@ -421,16 +543,19 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
     const Field& m = p.field("mass");
     const Field& reaction = p.field("constraintForce");
     const bool contact = scene_.contact.enabled;
+    const Field* w = p.findField("symmetryWeight");
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     double viscous = 0, contactPower = 0, external = 0;
 #pragma omp parallel for schedule(static) reduction(+ : viscous, contactPower)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         const Vec<Dim> ui = vecAt<Dim>(u, i);
-        viscous += m(i) * aVisc_[i].dot(ui);
-        if (contact) contactPower += m(i) * aContact_[i].dot(ui);
+        const double mw = m(i) * (w ? (*w)(i) : 1.0);
+        viscous += mw * aVisc_[i].dot(ui);
+        if (contact) contactPower += mw * aContact_[i].dot(ui);
     }
-    for (const std::size_t i : constrained_) external -= vecAt<Dim>(reaction, i).dot(vecAt<Dim>(u, i));
+    for (const std::size_t i : constrained_)
+        external -= (w ? (*w)(i) : 1.0) * vecAt<Dim>(reaction, i).dot(vecAt<Dim>(u, i));
     auto& e = scene_.energy;
     e.viscous -= weight * viscous;
     e.contact -= weight * contactPower;
@@ -447,6 +572,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
     Field* plasticStrain = p.findField("plasticStrain");
     Field* plasticFraction = p.findField("plasticFraction");
     Field* vonMises = p.findField("vonMises");
+    const Field* w = p.findField("symmetryWeight");
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     double plasticWork = 0;
 #pragma omp parallel for schedule(static) reduction(+ : plasticWork)
@@ -464,7 +590,7 @@ void SolidSolver<Dim>::updateStressAndDensity(double dt) {
         if (model.plastic()) {
             // sigma : d eps_p = sigma_eq d epsbar_p for J2 flow.
             const double vm = vonMisesStress(s.stress);
-            plasticWork += m(i) / rho(i) * vm * (s.plasticStrain - (*plasticStrain)(i));
+            plasticWork += (w ? (*w)(i) : 1.0) * m(i) / rho(i) * vm * (s.plasticStrain - (*plasticStrain)(i));
             (*plasticStrain)(i) = s.plasticStrain;
             (*plasticFraction)(i) = s.plasticFraction;
             (*vonMises)(i) = vm;
@@ -483,11 +609,12 @@ void SolidSolver<Dim>::applyConstraints(double t) {
     const auto& constraint = p.intField("constraint").values;
     std::vector<Vec<Dim>> v(scene_.prescribed.size());
     for (std::size_t k = 0; k < v.size(); ++k) v[k] = scene_.prescribed[k].at(t);
+    const Field* w = p.findField("symmetryWeight");
     // The kinetic energy the prescribed motion gives the constrained particles is work of the loading too.
     double kineticChange = 0;
     for (const std::size_t i : constrained_) {
         const Vec<Dim> ui = constraint[i] == 0 ? Vec<Dim>::Zero() : v[static_cast<std::size_t>(constraint[i] - 1)];
-        kineticChange += 0.5 * m(i) * (ui.squaredNorm() - vecAt<Dim>(u, i).squaredNorm());
+        kineticChange += 0.5 * m(i) * (w ? (*w)(i) : 1.0) * (ui.squaredNorm() - vecAt<Dim>(u, i).squaredNorm());
         for (int d = 0; d < Dim; ++d) {
             u(i, d) = ui[d];
             a(i, d) = 0;

@@ -55,6 +55,9 @@ private:
     void kick(double dt);
     void checkFinite(double t) const;
     void rebuildIfMoved();
+    void buildMirrorList();
+    Vec<Dim> reflected(Vec<Dim> x, std::uint8_t mask) const;  // across the planes in mask
+    Vec<Dim> mirrorSigns(std::uint8_t mask) const;            // -1 on the normals of the planes in mask
 
     template <class F>
     void withKernel(F&& f);
@@ -74,8 +77,14 @@ private:
     std::vector<double> xBuilt_;             // positions at the last build, Dim per particle
     std::vector<Vec<Dim>> gradW_;            // per listed pair, at the current positions
     std::vector<double> artificialStressW_;  // per listed pair, (W_ij / W(dx))^n, with artificial stress only
-    std::vector<double> mu_;                 // per listed pair, Monaghan's mu_ij (0 for separating pairs)
-    std::vector<std::size_t> constrained_;   // clamped and prescribed particles
+    // Images across symmetry planes: for i, the particles j whose image (across the planes in mirrorMask_) is in
+    // reach; onPlane_ has the bits of the planes a particle lies on.
+    std::vector<std::uint32_t> mirrorStart_, mirrorNbr_;
+    std::vector<std::uint8_t> mirrorMask_, onPlane_;
+    std::vector<Vec<Dim>> mirrorGradW_;
+    std::vector<double> mirrorMu_;
+    std::vector<double> mu_;                // per listed pair, Monaghan's mu_ij (0 for separating pairs)
+    std::vector<std::size_t> constrained_;  // clamped and prescribed particles
     // Scratch per particle, kept to avoid reallocation every step.
     std::vector<double> volume_, c_;
     std::vector<Tensor<Dim>> sOverRho2_, principalR_;

@@ -16,11 +16,12 @@ double EnergyBudget<Dim>::kineticEnergy(const SolidScene<Dim>& scene) {
     const auto& p = scene.particles;
     const Field& u = p.field("velocity");
     const Field& m = p.field("mass");
+    const Field* w = p.findField("symmetryWeight");  // the shares of particles on symmetry planes
     double e = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         double u2 = 0;
         for (int d = 0; d < Dim; ++d) u2 += u(i, d) * u(i, d);
-        e += 0.5 * m(i) * u2;
+        e += 0.5 * m(i) * (w ? (*w)(i) : 1.0) * u2;
     }
     return e;
 }
@@ -32,13 +33,15 @@ double EnergyBudget<Dim>::elasticEnergy(const SolidScene<Dim>& scene) {
     const Field& m = p.field("mass");
     const Field& rho = p.field("density");
     const auto& material = p.intField("material").values;
+    const Field* w = p.findField("symmetryWeight");
     double e = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const auto& el = scene.materials[static_cast<std::size_t>(material[i])].model->elastic();
         const Eigen::Matrix3d s = stress.get(i);
         const double pressure = s.trace() / 3.0;
         const Eigen::Matrix3d dev = s - pressure * Eigen::Matrix3d::Identity();
-        e += m(i) / rho(i) * (dev.cwiseProduct(dev).sum() / (4.0 * el.G) + pressure * pressure / (2.0 * el.K));
+        e += (w ? (*w)(i) : 1.0) * m(i) / rho(i) *
+             (dev.cwiseProduct(dev).sum() / (4.0 * el.G) + pressure * pressure / (2.0 * el.K));
     }
     return e;
 }

@@ -6,11 +6,13 @@ a lattice spanning the nominal sizes: plate 140 x 140 x 50 mm, jig 50 x 20 x 20 
 anchored so its nodes sit at multiples of dx; the jig takes the nodes within its nominal footprint (at dx = 2 mm
 that is 48 mm of node span, 25 nodes). The plate's bottom layer is clamped (region base), the jig's top layer is
 driven (region driver); the jig starts one spacing above the plate (just touching) moving down at the loading
-speed (second argument, m/s, default 1.0)."""
+speed (second argument, m/s, default 1.0). A third argument `quarter` keeps the quarter x <= 70 mm, y <= 70 mm
+(the planes through the jig's centre, for symmetryPlanes; the particles on them are kept)."""
 import sys
 
 dx = float(sys.argv[1])
 speed = float(sys.argv[2]) if len(sys.argv) > 2 else 1.0
+quarter = len(sys.argv) > 3 and sys.argv[3] == "quarter"
 h = dx / 2  # boxes reach half a spacing past the nodes they hold
 mm = 1e-3
 plate = (140 * mm, 140 * mm, 50 * mm)
@@ -29,6 +31,10 @@ def snap_in(lo, hi):
 
 
 (x0, x1), (y0, y1) = snap_in(jigLo[0], jigHi[0]), snap_in(jigLo[1], jigHi[1])
+px1, py1 = plate[0] + h, plate[1] + h
+if quarter:
+    cx, cy = 70 * mm, 70 * mm
+    x1, y1, px1, py1 = min(x1, cx + h), min(y1, cy + h), cx + h, cy + h
 z0, z1 = snap_in(zJig0, zJig1)
 
 
@@ -57,8 +63,8 @@ wallLayers      1;                  // no walls in this case
 
 regions
 {{
-    base   {{ type box; kind solid; material aluminium; min {v(-h, -h, -h)}; max {v(plate[0] + h, plate[1] + h, h)}; }}
-    plate  {{ type box; kind solid; material aluminium; min {v(-h, -h, -h)}; max {v(plate[0] + h, plate[1] + h, plate[2] + h)}; }}
+    base   {{ type box; kind solid; material aluminium; min {v(-h, -h, -h)}; max {v(px1, py1, h)}; }}
+    plate  {{ type box; kind solid; material aluminium; min {v(-h, -h, -h)}; max {v(px1, py1, plate[2] + h)}; }}
     driver {{ type box; kind solid; material steel; min {v(x0, y0, z1 - 2 * h)}; max {v(x1, y1, z1)};
              fields {{ velocity (0 0 {-speed:g}); }} }}
     jig    {{ type box; kind solid; material steel; min {v(x0, y0, z0)}; max {v(x1, y1, z1)};
