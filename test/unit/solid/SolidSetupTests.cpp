@@ -130,6 +130,18 @@ TEST_CASE("solid case: bodies group regions, contact needs two of them, bad bodi
                    .second,
                Catch::Contains("no region 'grp'") && Catch::Contains("clamp bar grip"));
     CHECK_THAT(read("alone", "contact { type penalty; }\n").second, Catch::Contains("two or more"));
+    {
+        const auto [setup, message] = read("plane", "symmetryPlanes { mid { normal y; position 0.05; } }\n");
+        CHECK(message.empty());
+        REQUIRE(setup.scene.symmetryPlanes.size() == 1);
+        CHECK(setup.scene.symmetryPlanes[0].axis == 1);
+        CHECK(setup.scene.symmetryPlanes[0].position == Approx(0.05));
+    }
+    CHECK_THAT(read("planeNormal", "symmetryPlanes { mid { normal z; position 0.05; } }\n").second,
+               Catch::Contains("mid/normal") && Catch::Contains("x y"));  // a 2D case has no z
+    CHECK_THAT(
+        read("planeTwice", "symmetryPlanes { a { normal x; position 0; } b { normal x; position 1; } }\n").second,
+        Catch::Contains("same normal"));
     CHECK_THAT(
         read("type", "bodies { a { regions (clamp bar); } b { regions (grip); } }\ncontact { type glue; }\n").second,
         Catch::Contains("contact/type") && Catch::Contains("penalty"));
