@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/vtk/VtpLayout.hpp"
+#include "io/vtk/XmlEscape.hpp"
 
 namespace op {
 
@@ -88,32 +89,6 @@ std::function<void(std::vector<std::byte>&)> fillField(const Field& f, int dim, 
         buf.resize(v.size() * sizeof(double));
         if (!v.empty()) std::memcpy(buf.data(), v.data(), buf.size());
     };
-}
-
-std::string xmlEscape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
 }
 
 template <class T>
