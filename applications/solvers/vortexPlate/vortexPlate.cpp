@@ -6,7 +6,7 @@
 //       solve the panel potential; release the bound sheet as blobs (Case 2, 3); convect (Heun); diffuse
 //       force (impulse of all vorticity, or the linear pressure force) -> postProcessing/forces/<startTime>/force.dat
 //       free surface: volume and gauges -> postProcessing/freeSurface/<startTime>/surface.dat
-//       write vortex elements and panels at write times
+//       write vortex elements and panels (and the vorticity grid, if set) at write times
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -50,7 +50,7 @@ int run(int argc, char** argv) {
         std::cout << "\nDry run: every dictionary read and checked; nothing written\n\nEnd\n";
         return 0;
     }
-    op::vortex::VortexOutput output(time);
+    op::vortex::VortexOutput output(time, vortexCase.grid);
     op::OutputFile forces(cmd.caseDir(), "forces", time.startTimeName(), "force.dat",
                           "# time Fx Fz [N/m] body_x body_z U_x U_z a_x a_z elements totalCirculation "
                           "sumAbsCirculation sheetCirculation kelvinCorrection");

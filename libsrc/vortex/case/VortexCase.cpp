@@ -35,6 +35,8 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     p.core = schemes.get<double>("nascentCore", greaterThan(0.0));
     p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
     auto freeSurface = selectFreeSurface(schemes.subDict("freeSurface"));
+    std::optional<VorticityGrid> grid;
+    if (const Dictionary* g = schemes.subDictPtr("vorticityGrid")) grid = VorticityGrid::fromDictionary(*g);
 
     fluid.checkUnused();
     body.checkUnused();
@@ -57,6 +59,7 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     } else {
         s << "Unbounded fluid (freeSurface none)\n";
     }
+    s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
     c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
                                           std::move(creation), std::move(diffusion), p, startTime);
@@ -65,6 +68,7 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     } catch (const InputError& e) {
         schemes.subDict("freeSurface").failAt("bodyPosition", e.what());
     }
+    c.grid = std::move(grid);
     c.summary = s.str();
     return c;
 }

@@ -1,18 +1,19 @@
 #include "vortex/case/VortexOutput.hpp"
 
-#include <numbers>
-
 #include "io/AtomicFile.hpp"
 #include "particles/ParticleSet.hpp"
+#include "vortex/blobs/BlobKernel.hpp"
 
 namespace op::vortex {
 
-VortexOutput::VortexOutput(const Time& time)
+VortexOutput::VortexOutput(const Time& time, std::optional<VorticityGrid> grid)
     : caseDir_(time.caseDir()),
       format_(time.controls().binary ? VtpFormat::binary : VtpFormat::ascii),
+      grid_(std::move(grid)),
       elements_(caseDir_ / "vortexElements.vtp.series"),
       panels_(caseDir_ / "panels.vtp.series"),
-      surface_(caseDir_ / "freeSurface.vtp.series") {}
+      surface_(caseDir_ / "freeSurface.vtp.series"),
+      gridSeries_(caseDir_ / "vorticityGrid.vti.series") {}
 
 void VortexOutput::write(const Time& time, const VortexFlow& flow) {
     const VortexBlobs& blobs = flow.blobs();
@@ -26,7 +27,7 @@ void VortexOutput::write(const Time& time, const VortexFlow& flow) {
         elements.ids()[k] = static_cast<std::int64_t>(k);
         elements.field("circulation")(k) = blobs.circulation[k];
         elements.field("core")(k) = blobs.core[k];
-        elements.field("vorticity")(k) = blobs.circulation[k] / (std::numbers::pi * blobs.core[k] * blobs.core[k]);
+        elements.field("vorticity")(k) = blobVorticity(0.0, blobs.circulation[k], blobs.core[k]);
     }
 
     const auto& contour = flow.potential().contour();
@@ -76,6 +77,9 @@ void VortexOutput::write(const Time& time, const VortexFlow& flow) {
     writeVtp(folder.path() / "vortexElements.vtp", elements, options);
     writeVtp(folder.path() / "panels.vtp", panels, options);
     if (fs) writeVtp(folder.path() / "freeSurface.vtp", surface, options);
+    if (grid_)
+        writeVti(folder.path() / "vorticityGrid.vti", grid_->image(), grid_->arrays(flow),
+                 {.format = format_, .time = time.value()});
     std::filesystem::create_directories(folder.path() / "uniform");
     writeFileAtomically(folder.path() / "uniform" / "time", time.restartDictionary());
     folder.commit();
@@ -86,6 +90,10 @@ void VortexOutput::write(const Time& time, const VortexFlow& flow) {
     if (fs) {
         surface_.addEntry(name + "/freeSurface.vtp", time.value());
         surface_.write();
+    }
+    if (grid_) {
+        gridSeries_.addEntry(name + "/vorticityGrid.vti", time.value());
+        gridSeries_.write();
     }
 }
 
