@@ -106,7 +106,6 @@ void SolidSolver<Dim>::sortParticles() {
         for (int d = 0; d < Dim; ++d) xBuilt_[i * Dim + d] = p.x(d)[i];
 
     const auto& body = p.intField("body").values;
-    const double rc = cells_.searchRadius();
     const double rcContact = scene_.contact.enabled ? scene_.contact.distance + skin_ : 0.0;
     const bool periodic = scene_.box.anyPeriodic();
     // Per-particle lists first (in parallel), then packed.
@@ -139,7 +138,6 @@ void SolidSolver<Dim>::sortParticles() {
             }
         });
     }
-    (void)rc;
     auto pack = [&](const auto& lists, const auto& shiftLists, auto& start, auto& flat, auto& flatShift) {
         start.assign(n + 1, 0);
         for (std::size_t i = 0; i < n; ++i) start[i + 1] = start[i] + static_cast<std::uint32_t>(lists[i].size());
