@@ -757,6 +757,11 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
     for (const auto& b : scene_.bodyNames) os << " " << b;
     os << "; neighbour list: " << pairCount() / std::max<std::size_t>(1, particleCount())
        << " pairs per particle, skin " << skin_ << " m\n";
+    if (!scene_.symmetryPlanes.empty()) {
+        os << "  symmetry planes:";
+        for (const auto& plane : scene_.symmetryPlanes) os << " " << char('x' + plane.axis) << " = " << plane.position;
+        os << " m; " << mirrorNbr_.size() << " pairs with images\n";
+    }
     os << "  passes: velocity gradient, Jaumann rotation + " << (scene_.anyPlastic() ? "plastic" : "elastic")
        << " stress update, continuity, momentum" << (nm.alpha > 0 || nm.beta > 0 ? " with artificial viscosity" : "")
        << (scene_.contact.enabled
@@ -765,7 +770,7 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
                : std::string(scene_.bodyNames.size() > 1 ? ", no contact" : ""))
        << "; fields: velocity displacement acceleration constraintForce density mass stress"
        << (Dim == 2 ? " stressZZ" : "") << (scene_.anyPlastic() ? " plasticStrain plasticFraction vonMises" : "")
-       << "\n";
+       << (scene_.symmetryPlanes.empty() ? "" : " symmetryWeight") << "\n";
 }
 
 template class SolidSolver<2>;
