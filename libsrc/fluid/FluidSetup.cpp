@@ -29,15 +29,6 @@ void FluidCaseDictionaries::checkUnused() const {
     sphSchemes.checkUnused({"FoamFile"});
 }
 
-double readParticleSpacing(const std::filesystem::path& caseDir, int& dimension) {
-    const auto file = caseDir / "constant" / "particles" / "particleInfo";
-    if (!std::filesystem::is_regular_file(file))
-        throw InputError("cannot find " + file.string() + ": run genParticles first");
-    const Dictionary info = Dictionary::fromFile(file);
-    dimension = info.get<int>("dimension");
-    return info.get<double>("spacing", greaterThan(0));
-}
-
 template <int Dim>
 FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, FluidScene<Dim>& scene) {
     FluidNumerics num;

@@ -47,7 +47,4 @@ struct FluidCaseDictionaries {
 template <int Dim>
 FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, FluidScene<Dim>& scene);
 
-// The spacing genParticles used, from constant/particles/particleInfo.
-double readParticleSpacing(const std::filesystem::path& caseDir, int& dimension);
-
 }  // namespace op

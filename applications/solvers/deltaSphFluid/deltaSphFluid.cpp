@@ -13,6 +13,7 @@
 #include "fluid/DeltaSphSolver.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "io/case/CaseWriter.hpp"
+#include "io/case/ParticleInfo.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include "core/app/CommandLine.hpp"
 #include "core/app/Log.hpp"
 #include "core/time/Time.hpp"
-#include "fluid/FluidSetup.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "io/case/CaseWriter.hpp"
+#include "io/case/ParticleInfo.hpp"
 #include "solid/SolidSetup.hpp"
 #include "solid/SolidSolver.hpp"
 
