@@ -1,5 +1,7 @@
 // The pieces of the linear free surface: the mixed Dirichlet/Neumann panel solver against an exact potential,
 // the tank's panels, the first-harmonic projection, the case dictionary's freeSurface entry.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -158,10 +160,14 @@ TEST_CASE("linear free surface: rates, volume and the stability limit", "[vortex
 }
 
 namespace {
+
+// Unique per process (pid) and per case: ctest runs cases of one executable in parallel processes.
+int temporaryCaseCount = 0;
 struct TemporaryCase {
     std::filesystem::path dir;
     TemporaryCase(const std::string& creation, const std::string& freeSurface) {
-        dir = std::filesystem::temp_directory_path() / ("freeSurfaceCaseTest-" + std::to_string(std::rand()));
+        dir = std::filesystem::temp_directory_path() /
+              ("freeSurfaceCaseTest-" + std::to_string(::getpid()) + "-" + std::to_string(temporaryCaseCount++));
         std::filesystem::create_directories(dir / "system");
         std::filesystem::create_directories(dir / "constant");
         std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";

@@ -1,4 +1,6 @@
 // Reading a vortexPlate case: every key checked, bad input named by file, line and key before anything runs.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -11,10 +13,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Unique per process (pid) and per case: ctest runs cases of one executable in parallel processes.
+int temporaryCaseCount = 0;
+
 struct TemporaryCase {
     fs::path dir;
     explicit TemporaryCase(const std::string& schemes) {
-        dir = fs::temp_directory_path() / ("vortexCaseTest-" + std::to_string(std::rand()));
+        dir = fs::temp_directory_path() /
+              ("vortexCaseTest-" + std::to_string(::getpid()) + "-" + std::to_string(temporaryCaseCount++));
         fs::create_directories(dir / "system");
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";

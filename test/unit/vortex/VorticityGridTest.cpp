@@ -1,5 +1,7 @@
 // The vorticity grid output: one blob's vorticity integrates to its circulation and peaks at Gamma / (pi sigma^2),
 // the grid velocity is the solver's, the time folders get the .vti and its series, bad grid keys are named.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -21,10 +23,14 @@ constexpr double pi = std::numbers::pi;
 
 namespace {
 
+// Unique per process (pid) and per case: ctest runs cases of one executable in parallel processes.
+int temporaryCaseCount = 0;
+
 struct TemporaryCase {
     fs::path dir;
     TemporaryCase(const std::string& freeSurface, const std::string& grid) {
-        dir = fs::temp_directory_path() / ("vorticityGridTest-" + std::to_string(std::rand()));
+        dir = fs::temp_directory_path() /
+              ("vorticityGridTest-" + std::to_string(::getpid()) + "-" + std::to_string(temporaryCaseCount++));
         fs::create_directories(dir / "system");
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";
