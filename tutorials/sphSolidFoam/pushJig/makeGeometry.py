@@ -8,6 +8,7 @@ that is 48 mm of node span, 25 nodes). The plate's bottom layer is clamped (regi
 driven (region driver); the jig starts one spacing above the plate (just touching) moving down at the loading
 speed (second argument, m/s, default 1.0). A third argument `quarter` keeps the quarter x <= 70 mm, y <= 70 mm
 (the planes through the jig's centre, for symmetryPlanes; the particles on them are kept)."""
+import math
 import sys
 
 dx = float(sys.argv[1])
@@ -24,7 +25,6 @@ zJig1 = zJig0 + 20 * mm
 
 def snap_in(lo, hi):
     """The node range [lo, hi] shrunk to lattice nodes inside it, as box bounds half a spacing out."""
-    import math
     a = math.ceil(lo / dx - 1e-9) * dx
     b = math.floor(hi / dx + 1e-9) * dx
     return a - h, b + h

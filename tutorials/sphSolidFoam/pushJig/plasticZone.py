@@ -3,7 +3,7 @@
 plane through the jig's centre, y = 70 mm) at a time, and the size of the plastic zone there.
 
     plasticZone.py [-case DIR] [-time T] [-png FILE]
-prints one line:  time T  dx  zone_area_m2  yielded_area_m2  max_vonMises_Pa  jig_force_N
+prints one line:  time T  dx  zone_area_m2  yielded_area_m2  max_vonMises_Pa  particles_in_zone
 zone: plate particles of the section with sigma_vM >= 49 MPa (Table 1's yield stress; red in the seed's picture);
 yielded: those with any plastic strain. Each particle of the section stands for dx^2 of it."""
 import argparse
@@ -41,7 +41,6 @@ plate = section & aluminium
 vm = d.arrays["vonMises"]
 zone = plate & (vm >= YIELD)
 yielded = plate & (d.arrays["plasticStrain"] > 0)
-force = -d.arrays["constraintForce"][(d.arrays["region"] == 2), 2].sum() if "region" in d.arrays else float("nan")
 print(f"time {t:g} dx {spacing:g} zone_area_m2 {zone.sum() * spacing**2:.6e} yielded_area_m2 "
       f"{yielded.sum() * spacing**2:.6e} max_vonMises_Pa {vm[plate].max():.6e} particles_in_zone {zone.sum()}")
 
