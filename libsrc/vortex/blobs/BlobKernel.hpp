@@ -7,11 +7,17 @@
 
 namespace op::vortex {
 
+// 1 - exp(-x), the fraction of a blob's circulation within sqrt(x) cores. Beyond x = 54 ln 2 = 37.4 it rounds to
+// 1 exactly; returning 1 there skips exp, whose underflow path in glibc is slow (most pairs of a large sum are far).
+inline double gaussianCoreFactor(double x) {
+    return x < 38.0 ? 1.0 - std::exp(-x) : 1.0;
+}
+
 // Velocity induced at `separation` from the blob's centre; zero at the centre itself.
 inline Vec2 blobVelocity(const Vec2& separation, double gamma, double sigma) {
     const double r2 = separation.squaredNorm();
     if (r2 == 0.0) return Vec2::Zero();
-    const double factor = gamma * (1.0 - std::exp(-r2 / (sigma * sigma))) / (2.0 * std::numbers::pi * r2);
+    const double factor = gamma * gaussianCoreFactor(r2 / (sigma * sigma)) / (2.0 * std::numbers::pi * r2);
     return {-factor * separation.y(), factor * separation.x()};
 }
 

@@ -1,12 +1,12 @@
 #include "vortex/summation/Treecode.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 
 #include "vortex/blobs/BlobKernel.hpp"
+#include "vortex/summation/Quadtree.hpp"
 
 namespace op::vortex {
 
@@ -16,43 +16,50 @@ namespace {
 
 using Complex = std::complex<double>;
 
-struct Node {
-    Complex centre;
-    double radius = 0.0, sigmaMax = 0.0;
-    int begin = 0, end = 0;
-    std::array<int, 4> child{-1, -1, -1, -1};
-    bool leaf() const { return child[0] < 0 && child[1] < 0 && child[2] < 0 && child[3] < 0; }
-};
-
 class Tree {
 public:
     // gaussianCutoff: distance, in cores, beyond which a blob is summed as a point vortex
     Tree(const VortexBlobs& blobs, int order, int leafSize, double gaussianCutoff)
-        : blobs_(blobs), order_(order), leafSize_(leafSize), cutoff_(gaussianCutoff), index_(blobs.size()) {
-        for (std::size_t k = 0; k < index_.size(); ++k) index_[k] = static_cast<int>(k);
-        if (index_.empty()) return;
-        build(0, static_cast<int>(index_.size()), 0);
+        : order_(order), cutoff_(gaussianCutoff), tree_(blobs.position, leafSize) {
+        const auto& nodes = tree_.nodes();
+        const auto& index = tree_.order();
+        coefficients_.assign(nodes.size() * (order_ + 1), 0.0);
+        sigmaMax_.assign(nodes.size(), 0.0);
+        for (std::size_t id = 0; id < nodes.size(); ++id) {
+            const QuadtreeNode& node = nodes[id];
+            const Complex centre(node.centre.x(), node.centre.y());
+            Complex* a = &coefficients_[id * (order_ + 1)];
+            for (int i = node.begin; i < node.end; ++i) {
+                const int k = index[i];
+                sigmaMax_[id] = std::max(sigmaMax_[id], blobs.core[k]);
+                const Complex d = Complex(blobs.position[k].x(), blobs.position[k].y()) - centre;
+                Complex power = blobs.circulation[k];
+                for (int m = 0; m <= order_; ++m, power *= d) a[m] += power;
+            }
+        }
         // the blobs in tree order, so that a leaf's blobs are contiguous in memory
-        for (int k : index_) sorted_.add(blobs_.position[k], blobs_.circulation[k], blobs_.core[k]);
+        for (int k : index) sorted_.add(blobs.position[k], blobs.circulation[k], blobs.core[k]);
     }
 
     // The blob indices in tree order: targets visited in this order reuse the cache.
-    const std::vector<int>& order() const { return index_; }
+    const std::vector<int>& order() const { return tree_.order(); }
 
     Vec2 velocityAt(const Vec2& target, double theta) const {
-        if (nodes_.empty()) return Vec2::Zero();
+        const auto& nodes = tree_.nodes();
+        if (nodes.empty()) return Vec2::Zero();
         const Complex zeta(target.x(), target.y());
         Complex sum = 0.0;  // sum Gamma / (zeta - zeta_k) from expansions
         Vec2 near = Vec2::Zero();
         std::vector<int> stack{0};
         stack.reserve(64);
         while (!stack.empty()) {
-            const Node& node = nodes_[stack.back()];
             const int id = stack.back();
+            const QuadtreeNode& node = nodes[id];
             stack.pop_back();
-            const double R = std::abs(zeta - node.centre);
-            if (node.radius < theta * R && R - node.radius > cutoff_ * node.sigmaMax) {
-                const Complex w = 1.0 / (zeta - node.centre);
+            const Complex centre(node.centre.x(), node.centre.y());
+            const double R = std::abs(zeta - centre);
+            if (node.radius < theta * R && R - node.radius > cutoff_ * sigmaMax_[id]) {
+                const Complex w = 1.0 / (zeta - centre);
                 const Complex* a = &coefficients_[static_cast<std::size_t>(id) * (order_ + 1)];
                 Complex horner = a[order_];
                 for (int m = order_ - 1; m >= 0; --m) horner = a[m] + w * horner;
@@ -70,61 +77,12 @@ public:
     }
 
 private:
-    int build(int begin, int end, int depth) {
-        const int id = static_cast<int>(nodes_.size());
-        nodes_.emplace_back();
-        coefficients_.resize(nodes_.size() * (order_ + 1), 0.0);
-        Vec2 lo = blobs_.position[index_[begin]], hi = lo;
-        double sigmaMax = 0.0;
-        for (int i = begin; i < end; ++i) {
-            const int k = index_[i];
-            lo = lo.cwiseMin(blobs_.position[k]);
-            hi = hi.cwiseMax(blobs_.position[k]);
-            sigmaMax = std::max(sigmaMax, blobs_.core[k]);
-        }
-        const Vec2 mid = 0.5 * (lo + hi);
-        Node node;
-        node.centre = Complex(mid.x(), mid.y());
-        node.begin = begin;
-        node.end = end;
-        node.sigmaMax = sigmaMax;
-        Complex* a = &coefficients_[static_cast<std::size_t>(id) * (order_ + 1)];
-        for (int i = begin; i < end; ++i) {
-            const int k = index_[i];
-            const Complex d = Complex(blobs_.position[k].x(), blobs_.position[k].y()) - node.centre;
-            node.radius = std::max(node.radius, std::abs(d));
-            Complex power = blobs_.circulation[k];
-            for (int m = 0; m <= order_; ++m, power *= d) a[m] += power;
-        }
-        if (end - begin > leafSize_ && depth < 48 && node.radius > 0.0) {
-            // partition into the four quadrants about the box centre
-            auto quadrant = [&](int k) {
-                const Vec2& x = blobs_.position[k];
-                return (x.x() > mid.x() ? 1 : 0) + (x.y() > mid.y() ? 2 : 0);
-            };
-            std::array<int, 5> bounds{begin, 0, 0, 0, end};
-            auto* first = index_.data() + begin;
-            auto* last = index_.data() + end;
-            auto* split2 = std::partition(first, last, [&](int k) { return quadrant(k) < 2; });
-            auto* split1 = std::partition(first, split2, [&](int k) { return quadrant(k) == 0; });
-            auto* split3 = std::partition(split2, last, [&](int k) { return quadrant(k) == 2; });
-            bounds[1] = static_cast<int>(split1 - index_.data());
-            bounds[2] = static_cast<int>(split2 - index_.data());
-            bounds[3] = static_cast<int>(split3 - index_.data());
-            for (int q = 0; q < 4; ++q)
-                if (bounds[q + 1] > bounds[q]) node.child[q] = build(bounds[q], bounds[q + 1], depth + 1);
-        }
-        nodes_[id] = node;
-        return id;
-    }
-
-    const VortexBlobs& blobs_;
-    int order_, leafSize_;
+    int order_;
     double cutoff_;
-    std::vector<int> index_;
+    Quadtree tree_;
     VortexBlobs sorted_;
-    std::vector<Node> nodes_;
     std::vector<Complex> coefficients_;
+    std::vector<double> sigmaMax_;
 };
 
 std::vector<int> mortonOrder(const std::vector<Vec2>& points) {

@@ -1,6 +1,7 @@
 #pragma once
 // The velocity that a set of vortex blobs induces at a set of points (the Biot-Savart sum), selected by name:
-// `direct` (exact, O(N M)) or `treecode` (multipole expansions, O(N log N), error set by its parameters).
+// `direct` (exact, O(N M)), `treecode` (multipole expansions, O(N log N)) or `fastMultipole` (multipole and
+// local expansions, O(N)), the error of the last two set by their parameters.
 #include <memory>
 #include <vector>
 

@@ -78,5 +78,6 @@ TEST_CASE("summation is selected by name with checked parameters", "[vortex][sum
     CHECK_THROWS_WITH(selectVelocitySummation(badTheta),
                       Catch::Contains("system/vortexDict:2") && Catch::Contains("theta"));
     auto unknown = op::Dictionary::fromString("type fmm;", "system/vortexDict");
-    CHECK_THROWS_WITH(selectVelocitySummation(unknown), Catch::Contains("direct treecode"));
+    CHECK_THROWS_WITH(selectVelocitySummation(unknown),
+                      Catch::Contains("direct") && Catch::Contains("fastMultipole") && Catch::Contains("treecode"));
 }
