@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     const std::string method = argc > 2 ? argv[2] : "fastMultipole";
     const double theta = argc > 3 ? std::stod(argv[3]) : 0.5;
     const int order = argc > 4 ? std::stoi(argv[4]) : 12;
-    const int leafSize = argc > 5 ? std::stoi(argv[5]) : (method == "treecode" ? 32 : 16);
+    const int leafSize = argc > 5 ? std::stoi(argv[5]) : 32;
     if (method != "treecode" && method != "fastMultipole") {
         std::fprintf(stderr, "unknown method '%s': fastMultipole or treecode\n", method.c_str());
         return 1;

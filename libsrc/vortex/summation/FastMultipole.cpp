@@ -307,7 +307,7 @@ private:
 FastMultipole::FastMultipole(const Dictionary& dict)
     : FastMultipole(dict.getOrDefault<double>("theta", 0.5, Range{0.0, 1.0, false, false}),
                     dict.getOrDefault<int>("order", 12, between(0, maxOrder)),
-                    dict.getOrDefault<int>("leafSize", 16, atLeast(1))) {}
+                    dict.getOrDefault<int>("leafSize", 32, atLeast(1))) {}
 
 FastMultipole::FastMultipole(double theta, int order, int leafSize)
     : theta_(theta), order_(order), leafSize_(leafSize), workspace_(std::make_unique<Workspace>()) {}

@@ -18,7 +18,7 @@ namespace op::vortex {
 class FastMultipole : public VelocitySummation {
 public:
     explicit FastMultipole(const Dictionary& dict);
-    FastMultipole(double theta, int order, int leafSize = 16);
+    FastMultipole(double theta, int order, int leafSize = 32);
     ~FastMultipole() override;
     void velocities(const VortexBlobs& blobs, const std::vector<Vec2>& targets,
                     std::vector<Vec2>& velocity) const override;
