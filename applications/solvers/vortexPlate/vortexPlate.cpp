@@ -1,7 +1,8 @@
 // vortexPlate: 2D vortex method for a rigid plate in forced motion (the seed study's Cases 1, 2 and 3), in
 // unbounded fluid or in a tank under a linearised free surface (system/vortexSchemes freeSurface).
 //
-//   read the case: controlDict, constant/fluidProperties, constant/bodyProperties, system/vortexSchemes
+//   read the case: controlDict, constant/fluidProperties, constant/bodyProperties, system/vortexSchemes, and the
+//   start folder's state when the run continues from a written time folder (VortexRestart.hpp)
 //   while t < endTime:
 //       solve the panel potential; release the bound sheet as blobs (Case 2, 3); convect (Heun); diffuse
 //       force (impulse of all vorticity, or the linear pressure force) -> postProcessing/forces/<startTime>/force.dat
@@ -18,6 +19,7 @@
 #include "functionObjects/OutputFile.hpp"
 #include "vortex/case/VortexCase.hpp"
 #include "vortex/case/VortexOutput.hpp"
+#include "vortex/case/VortexRestart.hpp"
 
 namespace {
 
@@ -26,13 +28,15 @@ int run(int argc, char** argv) {
     if (!cmd.parse(argc, argv)) return 0;
     op::printBanner(std::cout, cmd);
     op::Time time(cmd.caseDir());
-    if (time.startTime() != 0.0)
-        throw op::InputError(
-            time.controlDictPath().string() +
-            ": vortexPlate starts from rest at time 0 (restart from a time folder is not supported yet)");
+    const bool restart = op::vortex::startsFromTimeFolder(time);
     op::vortex::VortexCase vortexCase = op::vortex::readVortexCase(cmd.caseDir(), time.value());
     op::vortex::VortexFlow& flow = *vortexCase.flow;
     std::cout << vortexCase.summary;
+    if (restart) {
+        flow.restoreState(op::vortex::readVortexRestart(time, flow));
+        std::cout << "Continuing from time folder " << time.startTimeName() << ": " << flow.blobs().size()
+                  << " vortex elements\n";
+    }
     const Eigen::Matrix2d addedMass = flow.potential().addedMass(flow.parameters().rho);
     std::cout << "Potential-flow added mass per unit span: a11 " << addedMass(0, 0) << " kg/m, a33 " << addedMass(1, 1)
               << " kg/m\n";

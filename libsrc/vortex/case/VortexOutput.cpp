@@ -1,19 +1,36 @@
 #include "vortex/case/VortexOutput.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "io/AtomicFile.hpp"
 #include "particles/ParticleSet.hpp"
 #include "vortex/blobs/BlobKernel.hpp"
+#include "vortex/case/VortexRestart.hpp"
 
 namespace op::vortex {
+
+namespace {
+
+// The series of the case, without its entries after the run's start time (a restart continues from there).
+SeriesFile seriesFrom(const std::filesystem::path& path, double startTime) {
+    SeriesFile s = SeriesFile::load(path);
+    const std::size_t before = s.entries().size();
+    s.truncateFrom(std::nextafter(startTime, std::numeric_limits<double>::infinity()));
+    if (s.entries().size() != before) s.write();
+    return s;
+}
+
+}  // namespace
 
 VortexOutput::VortexOutput(const Time& time, std::optional<VorticityGrid> grid)
     : caseDir_(time.caseDir()),
       format_(time.controls().binary ? VtpFormat::binary : VtpFormat::ascii),
       grid_(std::move(grid)),
-      elements_(caseDir_ / "vortexElements.vtp.series"),
-      panels_(caseDir_ / "panels.vtp.series"),
-      surface_(caseDir_ / "freeSurface.vtp.series"),
-      gridSeries_(caseDir_ / "vorticityGrid.vti.series") {}
+      elements_(seriesFrom(caseDir_ / "vortexElements.vtp.series", time.startTime())),
+      panels_(seriesFrom(caseDir_ / "panels.vtp.series", time.startTime())),
+      surface_(seriesFrom(caseDir_ / "freeSurface.vtp.series", time.startTime())),
+      gridSeries_(seriesFrom(caseDir_ / "vorticityGrid.vti.series", time.startTime())) {}
 
 void VortexOutput::write(const Time& time, const VortexFlow& flow) {
     const VortexBlobs& blobs = flow.blobs();
@@ -82,6 +99,7 @@ void VortexOutput::write(const Time& time, const VortexFlow& flow) {
                  {.format = format_, .time = time.value()});
     std::filesystem::create_directories(folder.path() / "uniform");
     writeFileAtomically(folder.path() / "uniform" / "time", time.restartDictionary());
+    writeFileAtomically(folder.path() / "uniform" / "vortexFlow", vortexFlowDictionary(flow, name));
     folder.commit();
     elements_.addEntry(name + "/vortexElements.vtp", time.value());
     elements_.write();

@@ -5,7 +5,9 @@
 //   <time>/freeSurface.vtp     under a free surface: the surface panels' midpoints at (x, eta), with eta and Phi
 //   <time>/vorticityGrid.vti   with a vorticityGrid: vorticity and velocity on the grid (VorticityGrid.hpp)
 //   <time>/uniform/time        the time state
+//   <time>/uniform/vortexFlow  the rest of the flow's state, for a restart (VortexRestart.hpp)
 // and vortexElements.vtp.series, panels.vtp.series (freeSurface.vtp.series, vorticityGrid.vti.series) for ParaView.
+// The series are loaded and their entries after the run's start time dropped (a restart continues them).
 #include <filesystem>
 #include <optional>
 
@@ -19,6 +21,7 @@ namespace op::vortex {
 
 class VortexOutput {
 public:
+    // Loads the case's series files and drops their entries after time.startTime().
     explicit VortexOutput(const Time& time, std::optional<VorticityGrid> grid = std::nullopt);
     void write(const Time& time, const VortexFlow& flow);
 

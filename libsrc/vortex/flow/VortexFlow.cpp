@@ -31,6 +31,33 @@ void VortexFlow::setFreeSurface(std::unique_ptr<LinearFreeSurface> freeSurface) 
     tank_.reset();
 }
 
+VortexFlowState VortexFlow::state() const {
+    return {time_,        blobs_, surface_,   haveImpulse_,      impulse_,
+            impulseTime_, force_, forceTime_, sheetCirculation_, lastCreation_};
+}
+
+void VortexFlow::restoreState(VortexFlowState state) {
+    const long panels = freeSurface_ ? freeSurface_->surfacePanels() : 0;
+    if (state.surface.eta.size() != panels || state.surface.potential.size() != panels)
+        throw FatalError("internal: a restored surface state has " + std::to_string(state.surface.eta.size()) +
+                         " eta and " + std::to_string(state.surface.potential.size()) + " Phi values for " +
+                         std::to_string(panels) + " free-surface panels");
+    const std::size_t n = state.blobs.position.size();
+    if (state.blobs.circulation.size() != n || state.blobs.core.size() != n)
+        throw FatalError("internal: a restored blob set has arrays of different lengths");
+    time_ = state.time;
+    blobs_ = std::move(state.blobs);
+    surface_ = std::move(state.surface);
+    haveImpulse_ = state.haveImpulse;
+    impulse_ = state.impulse;
+    impulseTime_ = state.impulseTime;
+    force_ = state.force;
+    forceTime_ = state.forceTime;
+    sheetCirculation_ = state.sheetCirculation;
+    lastCreation_ = state.lastCreation;
+    boundary_ = BoundaryState{};
+}
+
 const MixedPotentialSolver& VortexFlow::tankSolver(const Vec2& origin) const {
     if (tank_ && origin == tankOrigin_) return *tank_;
     const auto& body = solver_.contour().panels;

@@ -25,6 +25,7 @@
 
 #include "vortex/creation/VorticityCreation.hpp"
 #include "vortex/diffusion/Diffusion.hpp"
+#include "vortex/flow/VortexFlowState.hpp"
 #include "vortex/freeSurface/LinearFreeSurface.hpp"
 #include "vortex/motion/BodyMotion.hpp"
 #include "vortex/panels/MixedPotentialSolver.hpp"
@@ -61,6 +62,11 @@ public:
     const SurfaceState& surface() const { return surface_; }
 
     void step(double dt);
+
+    // The state between steps, for a restart (VortexFlowState.hpp), and its restoration before the next step.
+    // restoreState throws FatalError if the surface state does not fit this flow's free surface (or its absence).
+    VortexFlowState state() const;
+    void restoreState(VortexFlowState state);
 
     double time() const { return time_; }
     const VortexBlobs& blobs() const { return blobs_; }

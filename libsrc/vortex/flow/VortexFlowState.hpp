@@ -1,0 +1,27 @@
+#pragma once
+// Everything a VortexFlow carries from one step to the next, so that a restart continues the run bit for bit:
+// the blobs in their order (the velocity and Kelvin sums run in it), the free-surface state, and the impulse at
+// the start of the last step (the force is the difference of impulses over a step). The last step's reported
+// values (force, sheet circulation, creation report) are recomputed by the next step but kept, so the state read
+// back equals the state written. Not kept: the boundary solution, solved anew at every step, and the tank's
+// factorised matrix, a cache rebuilt from the geometry.
+#include "vortex/blobs/VortexBlobs.hpp"
+#include "vortex/creation/VorticityCreation.hpp"
+#include "vortex/freeSurface/LinearFreeSurface.hpp"
+
+namespace op::vortex {
+
+struct VortexFlowState {
+    double time = 0.0;
+    VortexBlobs blobs;
+    SurfaceState surface;  // empty in unbounded fluid
+    bool haveImpulse = false;
+    Vec2 impulse = Vec2::Zero();
+    double impulseTime = 0.0;
+    Vec2 force = Vec2::Zero();
+    double forceTime = 0.0;
+    double sheetCirculation = 0.0;
+    CreationReport lastCreation;
+};
+
+}  // namespace op::vortex
