@@ -48,6 +48,14 @@ foreach(module solid vortex)
   op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
 endforeach()
 
+# Solver tests: Catch2 cases that run a solver's binary (its path in OP_<SOLVER>) on small cases in a temporary
+# folder, e.g. a restart against the straight run; a second or two each in Release, so labelled "fast".
+if(TARGET vortexPlate)
+  op_add_catch_tests(solver_vortexPlate vortex solvers/vortexPlate "vortexPlate: " fast)
+  target_compile_definitions(solver_vortexPlate PRIVATE OP_VORTEXPLATE="$<TARGET_FILE:vortexPlate>")
+  add_dependencies(solver_vortexPlate vortexPlate)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()

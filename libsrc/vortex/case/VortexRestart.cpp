@@ -38,7 +38,7 @@ ParticleSet<2> readStateFile(const std::filesystem::path& file, const std::vecto
     } catch (const InputError&) {
         throw;
     } catch (const FatalError& e) {
-        throw InputError(std::string(e.what()) + " (restart folder)");
+        throw InputError(std::string(e.what()) + ": the restart folder is damaged; restart from another time folder");
     }
     for (const std::string& name : fields) {
         const Field* f = set.findField(name);

@@ -1,0 +1,193 @@
+// vortexPlate restarted from a written time folder continues the run bit for bit: a small case (a heaving plate,
+// vorticity creation faceSheetAndCorners, under a linear free surface or in unbounded fluid) run straight to t = 1
+// and, in a second copy, stopped at 0.5 and continued with startFrom latestTime. deltaT = 1/32 is a binary
+// fraction, so every time value, and the time step controlDict's endTime lands on, are the same in both runs.
+// The solver binary runs as a user runs it (OP_VORTEXPLATE, given by CMake).
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/series/SeriesFile.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Unique per process (pid) and per case: ctest runs cases of one executable in parallel processes.
+int temporaryCaseCount = 0;
+
+const std::string linearSurface =
+    "freeSurface { type linear; g 9.81; length 16; depth 3; spacing 0.2; stretchStart 2; growth 1.1; "
+    "farSpacing 0.4; wallSpacing 1; dampingLength 4; dampingStrength 3; gauges (-2 2); vortexClearance 0.3; }\n";
+const std::string noSurface = "freeSurface { type none; }\n";
+
+std::string readText(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) FAIL("cannot read " << file);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// The rows of a postProcessing file without its header line.
+std::string rows(const fs::path& file) {
+    const std::string text = readText(file);
+    REQUIRE(text.rfind('#', 0) == 0);
+    return text.substr(text.find('\n') + 1);
+}
+
+struct VortexPlateCase {
+    fs::path dir;
+
+    VortexPlateCase(const fs::path& root, const std::string& name, const std::string& freeSurface) : dir(root / name) {
+        fs::create_directories(dir / "system");
+        fs::create_directories(dir / "constant");
+        std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";
+        std::ofstream(dir / "constant" / "bodyProperties")
+            << "body { type flatPlate; width 1; thickness 0.02; facePanels 10; endPanels 2; }\n"
+               "motion { type heave; submergence 1; amplitude 0.3; period 2; rampPeriods 1; }\n";
+        std::ofstream(dir / "system" / "vortexSchemes")
+            << "summation { type treecode; }\nvorticityCreation { type faceSheetAndCorners; }\n"
+               "diffusion { type coreSpreading; }\nnascentCore 0.05;\n"
+            << freeSurface;
+        setControls("latestTime", 0.0, 1.0);
+    }
+
+    void setControls(const std::string& startFrom, double startTime, double endTime) const {
+        std::ofstream(dir / "system" / "controlDict")
+            << "application vortexPlate;\nstartFrom " << startFrom << ";\nstartTime " << startTime
+            << ";\nstopAt endTime;\nendTime " << endTime
+            << ";\ndeltaT 0.03125;\nwriteControl adjustableRunTime;\nwriteInterval 0.25;\nwriteFormat binary;\n"
+               "runTimeModifiable no;\n";
+    }
+
+    // Runs the solver in the case; its exit status, the log in log.<n>, the error stream in err.<n>.
+    int run(int n) const {
+        const std::string command = std::string("cd '") + dir.string() + "' && '" + OP_VORTEXPLATE +
+                                    "' -threads 1 > log." + std::to_string(n) + " 2> err." + std::to_string(n);
+        const int status = std::system(command.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    std::string err(int n) const { return readText(dir / ("err." + std::to_string(n))); }
+    std::vector<double> seriesTimes(const std::string& name) const {
+        std::vector<double> times;
+        const op::SeriesFile series = op::SeriesFile::load(dir / name);
+        for (const auto& e : series.entries()) times.push_back(e.time);
+        return times;
+    }
+};
+
+struct TemporaryFolder {
+    fs::path dir = fs::temp_directory_path() / ("vortexPlateRestartTest-" + std::to_string(::getpid()) + "-" +
+                                                std::to_string(temporaryCaseCount++));
+    TemporaryFolder() { fs::create_directories(dir); }
+    ~TemporaryFolder() { fs::remove_all(dir); }
+};
+
+void checkRestartContinuesBitForBit(const std::string& freeSurface) {
+    TemporaryFolder tmp;
+    const VortexPlateCase straight(tmp.dir, "straight", freeSurface), restarted(tmp.dir, "restarted", freeSurface);
+    REQUIRE(straight.run(1) == 0);
+    restarted.setControls("latestTime", 0.0, 0.5);
+    REQUIRE(restarted.run(1) == 0);
+    restarted.setControls("latestTime", 0.0, 1.0);
+    REQUIRE(restarted.run(2) == 0);
+    CHECK(readText(restarted.dir / "log.2").find("Continuing from time folder 0.5") != std::string::npos);
+
+    // the state at t = 1, byte for byte: the blobs (binary vtp, double), the surface, the impulse and force
+    std::vector<std::string> files = {"vortexElements.vtp", "panels.vtp", "uniform/vortexFlow", "uniform/time"};
+    if (freeSurface == linearSurface) files.push_back("freeSurface.vtp");
+    for (const std::string& file : files) {
+        INFO("1/" << file);
+        CHECK(readText(restarted.dir / "1" / file) == readText(straight.dir / "1" / file));
+    }
+    // the restarted run's rows go to postProcessing/<name>/0.5/ and continue the first run's exactly
+    const fs::path forces = restarted.dir / "postProcessing" / "forces";
+    CHECK(rows(forces / "0" / "force.dat") + rows(forces / "0.5" / "force.dat") ==
+          rows(straight.dir / "postProcessing" / "forces" / "0" / "force.dat"));
+    if (freeSurface == linearSurface) {
+        const fs::path surface = restarted.dir / "postProcessing" / "freeSurface";
+        CHECK(rows(surface / "0" / "surface.dat") + rows(surface / "0.5" / "surface.dat") ==
+              rows(straight.dir / "postProcessing" / "freeSurface" / "0" / "surface.dat"));
+    }
+    const std::vector<double> writes = {0.25, 0.5, 0.75, 1.0};
+    CHECK(restarted.seriesTimes("vortexElements.vtp.series") == writes);
+
+    // Restarting the finished run from 0.5 and stopping at 0.75 drops the series entries after 0.5 first.
+    straight.setControls("startTime", 0.5, 0.75);
+    REQUIRE(straight.run(2) == 0);
+    CHECK(straight.seriesTimes("vortexElements.vtp.series") == std::vector<double>{0.25, 0.5, 0.75});
+    CHECK(straight.seriesTimes("panels.vtp.series") == std::vector<double>{0.25, 0.5, 0.75});
+    if (freeSurface == linearSurface)
+        CHECK(straight.seriesTimes("freeSurface.vtp.series") == std::vector<double>{0.25, 0.5, 0.75});
+    CHECK(readText(straight.dir / "0.75" / "vortexElements.vtp") ==
+          readText(restarted.dir / "0.75" / "vortexElements.vtp"));
+}
+
+}  // namespace
+
+TEST_CASE("a restart under a linear free surface continues bit for bit", "[vortex][restart]") {
+    checkRestartContinuesBitForBit(linearSurface);
+}
+
+TEST_CASE("a restart in unbounded fluid continues bit for bit", "[vortex][restart]") {
+    checkRestartContinuesBitForBit(noSurface);
+}
+
+TEST_CASE("a damaged restart folder stops the run, naming the file, before any output is touched",
+          "[vortex][restart]") {
+    TemporaryFolder tmp;
+    const VortexPlateCase base(tmp.dir, "base", linearSurface);
+    base.setControls("latestTime", 0.0, 0.5);
+    REQUIRE(base.run(1) == 0);
+
+    struct Damage {
+        std::string what, expected;
+        void (*apply)(const fs::path& dir);
+    };
+    const Damage damages[] = {
+        {"free surface file missing", "0.5/freeSurface.vtp: missing",
+         [](const fs::path& d) { fs::remove(d / "0.5" / "freeSurface.vtp"); }},
+        {"flow state missing", "0.5/uniform/vortexFlow: missing",
+         [](const fs::path& d) { fs::remove(d / "0.5" / "uniform" / "vortexFlow"); }},
+        {"vortex elements missing", "0.5/vortexElements.vtp: missing",
+         [](const fs::path& d) { fs::remove(d / "0.5" / "vortexElements.vtp"); }},
+        {"another free-surface spacing",
+         "key 'surfacePanels': the restart state has 56 free-surface panels, "
+         "system/vortexSchemes freeSurface gives 48",
+         [](const fs::path& d) {
+             std::string s = readText(d / "system" / "vortexSchemes");
+             s.replace(s.find("spacing 0.2;"), 12, "spacing 0.25;");
+             std::ofstream(d / "system" / "vortexSchemes") << s;
+         }},
+        {"a truncated element file", "vortexElements.vtp",
+         [](const fs::path& d) { fs::resize_file(d / "0.5" / "vortexElements.vtp", 2000); }},
+        {"a start time without a folder", "the run starts at time 0.7 but",
+         [](const fs::path& d) {
+             std::string s = readText(d / "system" / "controlDict");
+             s.replace(s.find("startFrom latestTime;"), 21, "startFrom startTime;");
+             s.replace(s.find("startTime 0;"), 12, "startTime 0.7;");
+             std::ofstream(d / "system" / "controlDict") << s;
+         }},
+    };
+    int n = 0;
+    for (const Damage& damage : damages) {
+        INFO(damage.what);
+        const fs::path dir = tmp.dir / ("damaged" + std::to_string(n++));
+        fs::copy(base.dir, dir, fs::copy_options::recursive);
+        const VortexPlateCase damaged(tmp.dir, dir.filename().string(), linearSurface);  // rewrites the same files
+        damaged.setControls("latestTime", 0.0, 1.0);
+        damage.apply(dir);
+        const std::string series = readText(dir / "vortexElements.vtp.series");
+        CHECK(damaged.run(2) == 1);
+        CHECK_THAT(damaged.err(2), Catch::Contains(damage.expected));
+        CHECK(readText(dir / "vortexElements.vtp.series") == series);
+        CHECK(!fs::exists(dir / "postProcessing" / "forces" / "0.5"));
+        CHECK(!fs::exists(dir / "0.75"));
+    }
+}
