@@ -1,7 +1,9 @@
 // vortexPlate restarted from a written time folder continues the run bit for bit: a small case (a heaving plate,
 // vorticity creation faceSheetAndCorners, under a linear free surface or in unbounded fluid) run straight to t = 1
 // and, in a second copy, stopped at 0.5 and continued with startFrom latestTime. deltaT = 1/32 is a binary
-// fraction, so every time value, and the time step controlDict's endTime lands on, are the same in both runs.
+// fraction, so every time value is exact and the first run takes the straight run's steps: Time::setDeltaT
+// shortens the last step to land on endTime, which with deltaT = 0.01 and endTime 0.3 is 5e-17 s shorter, and the
+// runs then agree to round-off (about 1e-13) only, the restart itself losing nothing.
 // The solver binary runs as a user runs it (OP_VORTEXPLATE, given by CMake).
 #include <unistd.h>
 
