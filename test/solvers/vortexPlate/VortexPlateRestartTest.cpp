@@ -1,9 +1,11 @@
 // vortexPlate restarted from a written time folder continues the run bit for bit: a small case (a heaving plate,
 // vorticity creation faceSheetAndCorners, under a linear free surface or in unbounded fluid) run straight to t = 1
-// and, in a second copy, stopped at 0.5 and continued with startFrom latestTime. deltaT = 1/32 is a binary
-// fraction, so every time value is exact and the first run takes the straight run's steps: Time::setDeltaT
-// shortens the last step to land on endTime, which with deltaT = 0.01 and endTime 0.3 is 5e-17 s shorter, and the
-// runs then agree to round-off (about 1e-13) only, the restart itself losing nothing.
+// and, in a second copy, stopped at 0.5 and continued with startFrom latestTime. The first run takes the straight
+// run's steps when it stops at one of the straight run's write times: deltaT = 1/32 makes every time exact, and
+// 0.04 (the tutorial's) lands on the write time 2 x 0.25 = 0.5 in both runs. Elsewhere Time::setDeltaT shortens the
+// first run's last step by round-off to land on its endTime (deltaT 0.01, writeInterval 0.1, endTime 0.3, while
+// the straight run's write time is 3 x 0.1 = 0.30000000000000004), and the runs then agree to round-off only
+// (about 1e-13 in the force), the restart itself losing nothing.
 // The solver binary runs as a user runs it (OP_VORTEXPLATE, given by CMake).
 #include <unistd.h>
 
@@ -46,7 +48,11 @@ std::string rows(const fs::path& file) {
 struct VortexPlateCase {
     fs::path dir;
 
-    VortexPlateCase(const fs::path& root, const std::string& name, const std::string& freeSurface) : dir(root / name) {
+    double deltaT;
+
+    VortexPlateCase(const fs::path& root, const std::string& name, const std::string& freeSurface,
+                    double deltaT = 0.03125)
+        : dir(root / name), deltaT(deltaT) {
         fs::create_directories(dir / "system");
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";
@@ -63,8 +69,8 @@ struct VortexPlateCase {
     void setControls(const std::string& startFrom, double startTime, double endTime) const {
         std::ofstream(dir / "system" / "controlDict")
             << "application vortexPlate;\nstartFrom " << startFrom << ";\nstartTime " << startTime
-            << ";\nstopAt endTime;\nendTime " << endTime
-            << ";\ndeltaT 0.03125;\nwriteControl adjustableRunTime;\nwriteInterval 0.25;\nwriteFormat binary;\n"
+            << ";\nstopAt endTime;\nendTime " << endTime << ";\ndeltaT " << deltaT
+            << ";\nwriteControl adjustableRunTime;\nwriteInterval 0.25;\nwriteFormat binary;\n"
                "runTimeModifiable no;\n";
     }
 
@@ -91,9 +97,10 @@ struct TemporaryFolder {
     ~TemporaryFolder() { fs::remove_all(dir); }
 };
 
-void checkRestartContinuesBitForBit(const std::string& freeSurface) {
+void checkRestartContinuesBitForBit(const std::string& freeSurface, double deltaT = 0.03125) {
     TemporaryFolder tmp;
-    const VortexPlateCase straight(tmp.dir, "straight", freeSurface), restarted(tmp.dir, "restarted", freeSurface);
+    const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT),
+        restarted(tmp.dir, "restarted", freeSurface, deltaT);
     REQUIRE(straight.run(1) == 0);
     restarted.setControls("latestTime", 0.0, 0.5);
     REQUIRE(restarted.run(1) == 0);
@@ -139,6 +146,12 @@ TEST_CASE("a restart under a linear free surface continues bit for bit", "[vorte
 
 TEST_CASE("a restart in unbounded fluid continues bit for bit", "[vortex][restart]") {
     checkRestartContinuesBitForBit(noSurface);
+}
+
+TEST_CASE("a restart continues bit for bit with a deltaT that is not a binary fraction", "[vortex][restart]") {
+    // 0.04 s, the heavingPlate tutorial's: the first run stops at a write time (0.5), which the straight run lands
+    // on exactly too, so both take the same steps
+    checkRestartContinuesBitForBit(noSurface, 0.04);
 }
 
 TEST_CASE("a damaged restart folder stops the run, naming the file, before any output is touched",
