@@ -157,6 +157,8 @@ TEST_CASE("a restart continues bit for bit with a deltaT that is not a binary fr
 TEST_CASE("a damaged restart folder stops the run, naming the file, before any output is touched",
           "[vortex][restart]") {
     TemporaryFolder tmp;
+    // the damage is done to the folder 0.25 of a run to 0.5: a restart from 0.25 that went on would drop the
+    // series entry 0.5 and write postProcessing/forces/0.25
     const VortexPlateCase base(tmp.dir, "base", linearSurface);
     base.setControls("latestTime", 0.0, 0.5);
     REQUIRE(base.run(1) == 0);
@@ -164,14 +166,22 @@ TEST_CASE("a damaged restart folder stops the run, naming the file, before any o
     struct Damage {
         std::string what, expected;
         void (*apply)(const fs::path& dir);
+        std::string alsoExpected = "";
     };
     const Damage damages[] = {
-        {"free surface file missing", "0.5/freeSurface.vtp: missing",
-         [](const fs::path& d) { fs::remove(d / "0.5" / "freeSurface.vtp"); }},
-        {"flow state missing", "0.5/uniform/vortexFlow: missing",
-         [](const fs::path& d) { fs::remove(d / "0.5" / "uniform" / "vortexFlow"); }},
-        {"vortex elements missing", "0.5/vortexElements.vtp: missing",
-         [](const fs::path& d) { fs::remove(d / "0.5" / "vortexElements.vtp"); }},
+        {"free surface file missing", "0.25/freeSurface.vtp: missing",
+         [](const fs::path& d) { fs::remove(d / "0.25" / "freeSurface.vtp"); }},
+        {"flow state missing", "0.25/uniform/vortexFlow: missing",
+         [](const fs::path& d) { fs::remove(d / "0.25" / "uniform" / "vortexFlow"); }},
+        {"a key of the flow state missing", "0.25/uniform/vortexFlow:1: key 'impulse': missing",
+         [](const fs::path& d) {
+             std::string s = readText(d / "0.25" / "uniform" / "vortexFlow");
+             const std::size_t line = s.find("\nimpulse ") + 1;  // the key's line, not a comment's word
+             s.erase(line, s.find('\n', line) - line + 1);
+             std::ofstream(d / "0.25" / "uniform" / "vortexFlow") << s;
+         }},
+        {"vortex elements missing", "0.25/vortexElements.vtp: missing",
+         [](const fs::path& d) { fs::remove(d / "0.25" / "vortexElements.vtp"); }},
         {"another free-surface spacing",
          "key 'surfacePanels': the restart state has 56 free-surface panels, "
          "system/vortexSchemes freeSurface gives 48",
@@ -180,13 +190,13 @@ TEST_CASE("a damaged restart folder stops the run, naming the file, before any o
              s.replace(s.find("spacing 0.2;"), 12, "spacing 0.25;");
              std::ofstream(d / "system" / "vortexSchemes") << s;
          }},
-        {"a truncated element file", "vortexElements.vtp",
-         [](const fs::path& d) { fs::resize_file(d / "0.5" / "vortexElements.vtp", 2000); }},
+        {"a truncated element file", "0.25/vortexElements.vtp'",
+         [](const fs::path& d) { fs::resize_file(d / "0.25" / "vortexElements.vtp", 2000); },
+         "the restart folder is damaged"},
         {"a start time without a folder", "the run starts at time 0.7 but",
          [](const fs::path& d) {
              std::string s = readText(d / "system" / "controlDict");
-             s.replace(s.find("startFrom latestTime;"), 21, "startFrom startTime;");
-             s.replace(s.find("startTime 0;"), 12, "startTime 0.7;");
+             s.replace(s.find("startTime 0.25;"), 15, "startTime 0.7;");
              std::ofstream(d / "system" / "controlDict") << s;
          }},
     };
@@ -196,13 +206,14 @@ TEST_CASE("a damaged restart folder stops the run, naming the file, before any o
         const fs::path dir = tmp.dir / ("damaged" + std::to_string(n++));
         fs::copy(base.dir, dir, fs::copy_options::recursive);
         const VortexPlateCase damaged(tmp.dir, dir.filename().string(), linearSurface);  // rewrites the same files
-        damaged.setControls("latestTime", 0.0, 1.0);
+        damaged.setControls("startTime", 0.25, 1.0);
         damage.apply(dir);
         const std::string series = readText(dir / "vortexElements.vtp.series");
+        const std::string state = readText(dir / "0.5" / "vortexElements.vtp");
         CHECK(damaged.run(2) == 1);
-        CHECK_THAT(damaged.err(2), Catch::Contains(damage.expected));
+        CHECK_THAT(damaged.err(2), Catch::Contains(damage.expected) && Catch::Contains(damage.alsoExpected));
         CHECK(readText(dir / "vortexElements.vtp.series") == series);
-        CHECK(!fs::exists(dir / "postProcessing" / "forces" / "0.5"));
-        CHECK(!fs::exists(dir / "0.75"));
+        CHECK(readText(dir / "0.5" / "vortexElements.vtp") == state);
+        CHECK(!fs::exists(dir / "postProcessing" / "forces" / "0.25"));
     }
 }
