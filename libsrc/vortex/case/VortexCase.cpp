@@ -35,6 +35,8 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     p.core = schemes.get<double>("nascentCore", greaterThan(0.0));
     p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
     auto freeSurface = selectFreeSurface(schemes.subDict("freeSurface"));
+    std::unique_ptr<BlobMerging> merging;
+    if (const Dictionary* m = schemes.subDictPtr("merging")) merging = std::make_unique<BlobMerging>(*m);
     std::optional<VorticityGrid> grid;
     if (const Dictionary* g = schemes.subDictPtr("vorticityGrid")) grid = VorticityGrid::fromDictionary(*g);
 
@@ -59,6 +61,11 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     } else {
         s << "Unbounded fluid (freeSurface none)\n";
     }
+    if (merging)
+        s << "Merging: blobs of one sign closer than " << merging->separation() << " of their mean core, beyond "
+          << merging->bodyDistance() << " m of the body\n";
+    else
+        s << "No merging (no merging in system/vortexSchemes)\n";
     s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
     c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
@@ -68,6 +75,7 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     } catch (const InputError& e) {
         schemes.subDict("freeSurface").failAt("bodyPosition", e.what());
     }
+    c.flow->setMerging(std::move(merging));
     c.grid = std::move(grid);
     c.summary = s.str();
     return c;

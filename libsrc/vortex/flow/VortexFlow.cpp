@@ -251,6 +251,7 @@ void VortexFlow::step(double dt) {
     // 4. diffusion and the no-entry condition
     diffusion_->diffuse(blobs_, parameters_.nu, dt);
     time_ = t + dt;
+    if (merging_) lastMerged_ = merging_->merge(blobs_, motion_->position(time_));
     pushOutOfBody(time_);
     for (const Vec2& x : blobs_.position)
         if (!std::isfinite(x.x()) || !std::isfinite(x.y()))
@@ -292,6 +293,7 @@ void VortexFlow::stepWithFreeSurface(double t, double dt) {
 
     diffusion_->diffuse(blobs_, parameters_.nu, dt);
     time_ = t + dt;
+    if (merging_) lastMerged_ = merging_->merge(blobs_, motion_->position(time_));
     if (blobs_.size() == 0) return;
     pushOutOfBody(time_);
     keepInWater();

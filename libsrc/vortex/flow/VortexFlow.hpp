@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "vortex/creation/VorticityCreation.hpp"
+#include "vortex/diffusion/BlobMerging.hpp"
 #include "vortex/diffusion/Diffusion.hpp"
 #include "vortex/flow/VortexFlowState.hpp"
 #include "vortex/freeSurface/LinearFreeSurface.hpp"
@@ -60,6 +61,10 @@ public:
     void setFreeSurface(std::unique_ptr<LinearFreeSurface> freeSurface);
     const LinearFreeSurface* freeSurface() const { return freeSurface_.get(); }
     const SurfaceState& surface() const { return surface_; }
+    // Merges blobs far from the body after each step's diffusion (BlobMerging.hpp); none unless set.
+    void setMerging(std::unique_ptr<BlobMerging> merging) { merging_ = std::move(merging); }
+    const BlobMerging* merging() const { return merging_.get(); }
+    std::size_t lastMerged() const { return lastMerged_; }
 
     void step(double dt);
 
@@ -111,6 +116,8 @@ private:
     Vec2 force_ = Vec2::Zero(), impulse_ = Vec2::Zero();
     double forceTime_ = 0.0, impulseTime_ = 0.0, sheetCirculation_ = 0.0;
     bool haveImpulse_ = false;
+    std::unique_ptr<BlobMerging> merging_;
+    std::size_t lastMerged_ = 0;
     std::unique_ptr<LinearFreeSurface> freeSurface_;
     SurfaceState surface_;
     mutable std::unique_ptr<MixedPotentialSolver> tank_;  // factorised for the body at tankOrigin_
