@@ -161,10 +161,7 @@ void VortexFlow::velocities(const std::vector<Vec2>& points, double t, const Bou
         tankSolver(b.panelOrigin).addVelocities(points, b.allPhi, b.allQ, u);
         return;
     }
-    const Vec2 xb = motion_->position(t);
-    const long n = static_cast<long>(points.size());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) u[i] += solver_.velocityAt(points[i] - xb, b.q, b.phi);
+    solver_.addVelocities(points, motion_->position(t), b.q, b.phi, u);
 }
 
 Vec2 VortexFlow::pressureForce(double t) const {

@@ -13,7 +13,7 @@
 namespace op::vortex {
 
 MixedPotentialSolver::MixedPotentialSolver(std::vector<Panel> panels, std::vector<bool> dirichlet)
-    : panels_(std::move(panels)), dirichlet_(std::move(dirichlet)) {
+    : panels_(std::move(panels)), dirichlet_(std::move(dirichlet)), velocitySum_(panels_) {
     const int n = size();
     if (static_cast<int>(dirichlet_.size()) != n)
         throw FatalError("MixedPotentialSolver: " + std::to_string(dirichlet_.size()) + " boundary flags for " +
@@ -32,12 +32,6 @@ MixedPotentialSolver::MixedPotentialSolver(std::vector<Panel> panels, std::vecto
     Eigen::MatrixXd a(n, n);
     for (int j = 0; j < n; ++j) a.col(j) = dirichlet_[j] ? Eigen::VectorXd(-source_.col(j)) : doublet_.col(j);
     lu_.compute(a);
-    for (const Panel& p : panels_) {
-        tangent_.push_back(p.tangent());
-        normal_.push_back(p.normal());
-        midpoint_.push_back(p.midpoint());
-        length_.push_back(p.length());
-    }
 }
 
 void MixedPotentialSolver::solve(const Eigen::VectorXd& known, Eigen::VectorXd& phi, Eigen::VectorXd& q) const {
@@ -57,34 +51,7 @@ void MixedPotentialSolver::solve(const Eigen::VectorXd& known, Eigen::VectorXd& 
 
 void MixedPotentialSolver::addVelocities(const std::vector<Vec2>& x, const Eigen::VectorXd& phi,
                                          const Eigen::VectorXd& q, std::vector<Vec2>& u) const {
-    // velocityAt's sums: a source panel farther than four lengths by two-point Gauss quadrature, the doublet
-    // panel's velocity in closed form (rational), written out here with the tangents and normals stored
-    constexpr double inv2Pi = 0.5 / std::numbers::pi;
-    const double gauss = 0.5 / std::sqrt(3.0);
-    const int n = size();
-    const long m = static_cast<long>(x.size());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < m; ++i) {
-        Vec2 sum = Vec2::Zero();
-        for (int j = 0; j < n; ++j) {
-            const Vec2 r = x[i] - midpoint_[j];
-            const double ell = length_[j];
-            const Vec2 half = (0.5 * ell) * tangent_[j];
-            if (r.squaredNorm() > 16.0 * ell * ell) {
-                const Vec2 r1 = r + (2.0 * gauss) * half, r2 = r - (2.0 * gauss) * half;
-                sum += (0.5 * inv2Pi * q[j] * ell) * (r1 / r1.squaredNorm() + r2 / r2.squaredNorm());
-            } else {
-                sum += q[j] * sourceVelocity(panels_[j], x[i]);
-            }
-            // doublet: u1, u2 the ends along the tangent from the point's foot, y the height above the panel
-            const Vec2 d1 = -half - r, d2 = half - r;
-            const double u1 = d1.dot(tangent_[j]), u2 = d2.dot(tangent_[j]), y = -d1.dot(normal_[j]);
-            const double r1sq = u1 * u1 + y * y, r2sq = u2 * u2 + y * y;
-            const double along = -y / r2sq + y / r1sq, normal = -u2 / r2sq + u1 / r1sq;
-            sum += (phi[j] * inv2Pi) * (along * tangent_[j] + normal * normal_[j]);
-        }
-        u[i] += sum;
-    }
+    velocitySum_.add(x, Vec2::Zero(), q, phi, u);
 }
 
 double MixedPotentialSolver::potentialAt(const Vec2& x, const Eigen::VectorXd& phi, const Eigen::VectorXd& q) const {

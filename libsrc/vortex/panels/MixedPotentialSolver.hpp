@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include "vortex/panels/Panel.hpp"
+#include "vortex/panels/PanelVelocitySum.hpp"
 
 namespace op::vortex {
 
@@ -28,7 +29,7 @@ public:
     // phi and grad(phi) at a point of the fluid from the boundary data.
     double potentialAt(const Vec2& x, const Eigen::VectorXd& phi, const Eigen::VectorXd& q) const;
     Vec2 velocityAt(const Vec2& x, const Eigen::VectorXd& phi, const Eigen::VectorXd& q) const;
-    // Adds grad(phi) at many points to u (the same sums as velocityAt, with the panels' geometry set up once).
+    // Adds grad(phi) at many points to u (the sums of velocityAt, vectorised: PanelVelocitySum.hpp).
     void addVelocities(const std::vector<Vec2>& x, const Eigen::VectorXd& phi, const Eigen::VectorXd& q,
                        std::vector<Vec2>& u) const;
 
@@ -37,8 +38,7 @@ private:
     std::vector<bool> dirichlet_;
     Eigen::MatrixXd source_, doublet_;  // S_ij and D_ij + delta_ij / 2
     Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-    std::vector<Vec2> tangent_, normal_, midpoint_;
-    std::vector<double> length_;
+    PanelVelocitySum velocitySum_;
 };
 
 }  // namespace op::vortex

@@ -8,7 +8,7 @@
 
 namespace op::vortex {
 
-PotentialSolver::PotentialSolver(BodyContour contour) : contour_(std::move(contour)) {
+PotentialSolver::PotentialSolver(BodyContour contour) : contour_(std::move(contour)), velocitySum_(contour_.panels) {
     const int n = size();
     if (n < 3) throw FatalError("a body needs at least 3 panels, got " + std::to_string(n));
     Eigen::MatrixXd doublet(n, n);

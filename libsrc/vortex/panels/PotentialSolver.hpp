@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "vortex/panels/BodyContour.hpp"
+#include "vortex/panels/PanelVelocitySum.hpp"
 
 namespace op::vortex {
 
@@ -22,6 +23,12 @@ public:
     // phi and grad(phi) at a point of the fluid (body frame), given the boundary data q and phi.
     double potentialAt(const Vec2& x, const Eigen::VectorXd& q, const Eigen::VectorXd& phi) const;
     Vec2 velocityAt(const Vec2& x, const Eigen::VectorXd& q, const Eigen::VectorXd& phi) const;
+    // Adds grad(phi) at many points (world frame, the body's frame shifted by origin) to u; far source panels by
+    // quadrature (PanelVelocitySum.hpp).
+    void addVelocities(const std::vector<Vec2>& points, const Vec2& origin, const Eigen::VectorXd& q,
+                       const Eigen::VectorXd& phi, std::vector<Vec2>& u) const {
+        velocitySum_.add(points, origin, q, phi, u);
+    }
 
     // Added-mass tensor per unit span, m_ij = -rho * int phi_j n_i ds, with phi_j the potential of unit
     // velocity in direction j (x horizontal, z vertical).
@@ -32,6 +39,7 @@ public:
 
 private:
     BodyContour contour_;
+    PanelVelocitySum velocitySum_;
     Eigen::MatrixXd source_;  // S_ij
     Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
