@@ -21,6 +21,16 @@ foreach(allrun IN LISTS tutorial_allruns)
                        ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
 endforeach()
 
+# Validation 4 of the vortex method: the heaving plate's C_D against Keulegan-Carpenter's KC^(-1/3) law, KC = 2..16
+# (about 9 minutes on one core, beside the other tests).
+if(TARGET vortexPlate)
+  add_test(NAME "tutorial: vortexPlate/heavingPlate KC sweep"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${CMAKE_SOURCE_DIR}/tutorials/vortexPlate/heavingPlate
+                   ${CMAKE_CURRENT_BINARY_DIR}/vortexPlate/heavingPlateKcSweep -kcSweep)
+  set_tests_properties("tutorial: vortexPlate/heavingPlate KC sweep" PROPERTIES LABELS "tutorial;validation" COST 10000
+                       ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
+endif()
+
 # A deltaSphFluid run stopped and restarted continues bit for bit, with every integrator, and with floating bodies.
 if(TARGET deltaSphFluid)
   add_test(NAME "deltaSphFluid: a restarted run continues bit for bit"
