@@ -32,8 +32,10 @@ std::size_t BlobMerging::merge(VortexBlobs& blobs, const Vec2& bodyPoint) const 
         return std::array<std::int64_t, 2>{static_cast<std::int64_t>(std::floor((x.x() - bodyPoint.x()) / cell)),
                                            static_cast<std::int64_t>(std::floor((x.y() - bodyPoint.y()) / cell))};
     };
-    auto key = [](std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffffLL); };
-    std::vector<std::pair<std::int64_t, int>> binned;
+    auto key = [](std::int64_t i, std::int64_t j) {  // unsigned: no shifts of negative numbers
+        return (static_cast<std::uint64_t>(i) << 32) ^ (static_cast<std::uint64_t>(j) & 0xffffffffULL);
+    };
+    std::vector<std::pair<std::uint64_t, int>> binned;
     binned.reserve(candidates.size());
     for (int k : candidates) {
         const auto c = cellOf(blobs.position[k]);
@@ -51,7 +53,7 @@ std::size_t BlobMerging::merge(VortexBlobs& blobs, const Vec2& bodyPoint) const 
         double bestDistance2 = 0.0;
         for (std::int64_t di = -1; di <= 1; ++di)
             for (std::int64_t dj = -1; dj <= 1; ++dj) {
-                const std::int64_t k = key(c[0] + di, c[1] + dj);
+                const std::uint64_t k = key(c[0] + di, c[1] + dj);
                 auto it = std::lower_bound(binned.begin(), binned.end(), std::make_pair(k, -1));
                 for (; it != binned.end() && it->first == k; ++it) {
                     const int j = it->second;
