@@ -88,6 +88,7 @@ std::string vortexFlowDictionary(const VortexFlow& flow, const std::string& time
     os << "released            " << exact(s.lastCreation.released) << ";\n";
     os << "kelvinCorrection    " << exact(s.lastCreation.kelvinCorrection) << ";\n";
     os << "cornerCirculation   " << exact(s.lastCreation.cornerCirculation) << ";\n";
+    os << "diffusionSteps      " << s.diffusionSteps << ";   // particleStrengthExchange remeshes by this count\n";
     return os.str();
 }
 
@@ -127,6 +128,8 @@ VortexFlowState readVortexRestart(const Time& time, const VortexFlow& flow) {
     s.lastCreation.released = d.get<double>("released");
     s.lastCreation.kelvinCorrection = d.get<double>("kelvinCorrection");
     s.lastCreation.cornerCirculation = d.get<double>("cornerCirculation");
+    // absent from folders written before the count was kept, all by models that need no count
+    s.diffusionSteps = d.getOrDefault<long>("diffusionSteps", 0, atLeast(0));
     d.checkUnused();
 
     const auto elementsFile = folder / "vortexElements.vtp";

@@ -17,7 +17,7 @@ CoreSpreading::CoreSpreading(const Dictionary& dict)
 
 CoreSpreading::CoreSpreading(double maxCore) : maxCore_(maxCore) {}
 
-void CoreSpreading::diffuse(VortexBlobs& blobs, double nu, double dt) const {
+void CoreSpreading::diffuse(VortexBlobs& blobs, double nu, double dt) {
     for (double& sigma : blobs.core) sigma = std::sqrt(sigma * sigma + 4.0 * nu * dt);
     if (maxCore_ <= 0.0) return;
     // second moment of a blob: Gamma sigma^2; of the children: Gamma (sigma_c^2 + (4/5) ring^2)

@@ -12,7 +12,7 @@ class CoreSpreading : public Diffusion {
 public:
     explicit CoreSpreading(const Dictionary& dict);
     explicit CoreSpreading(double maxCore = 0.0);
-    void diffuse(VortexBlobs& blobs, double nu, double dt) const override;
+    void diffuse(VortexBlobs& blobs, double nu, double dt) override;
 
 private:
     double maxCore_;  // 0: never split
@@ -22,7 +22,7 @@ class NoDiffusion : public Diffusion {
 public:
     NoDiffusion() = default;
     explicit NoDiffusion(const Dictionary&) {}
-    void diffuse(VortexBlobs&, double, double) const override {}
+    void diffuse(VortexBlobs&, double, double) override {}
 };
 
 }  // namespace op::vortex

@@ -1,6 +1,7 @@
 #pragma once
-// Viscous diffusion of the vortex elements, selected by name: `coreSpreading` (default) or `none` (inviscid).
-// Random walk is deliberately not offered: its noise makes the forces on the body unusable.
+// Viscous diffusion of the vortex elements, selected by name: `coreSpreading` (default), `particleStrengthExchange`
+// (fixed cores, periodic remeshing) or `none` (inviscid). Random walk is deliberately not offered: its noise makes
+// the forces on the body unusable.
 #include <memory>
 
 #include "core/selection/Registry.hpp"
@@ -11,7 +12,12 @@ namespace op::vortex {
 class Diffusion {
 public:
     virtual ~Diffusion() = default;
-    virtual void diffuse(VortexBlobs& blobs, double nu, double dt) const = 0;
+    // Not const: a model may count its steps (particleStrengthExchange remeshes every remeshInterval of them).
+    virtual void diffuse(VortexBlobs& blobs, double nu, double dt) = 0;
+    // The steps diffused so far: a model's only state between steps, kept by a restart (VortexFlowState.hpp).
+    // Models that need no count report 0 and ignore setSteps.
+    virtual long steps() const { return 0; }
+    virtual void setSteps(long) {}
 };
 
 using DiffusionRegistry = Registry<Diffusion, const Dictionary&>;

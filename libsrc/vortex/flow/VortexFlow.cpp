@@ -32,8 +32,8 @@ void VortexFlow::setFreeSurface(std::unique_ptr<LinearFreeSurface> freeSurface) 
 }
 
 VortexFlowState VortexFlow::state() const {
-    return {time_,        blobs_, surface_,   haveImpulse_,      impulse_,
-            impulseTime_, force_, forceTime_, sheetCirculation_, lastCreation_};
+    return {time_,  blobs_,     surface_,          haveImpulse_,  impulse_,           impulseTime_,
+            force_, forceTime_, sheetCirculation_, lastCreation_, diffusion_->steps()};
 }
 
 void VortexFlow::restoreState(VortexFlowState state) {
@@ -55,6 +55,7 @@ void VortexFlow::restoreState(VortexFlowState state) {
     forceTime_ = state.forceTime;
     sheetCirculation_ = state.sheetCirculation;
     lastCreation_ = state.lastCreation;
+    diffusion_->setSteps(state.diffusionSteps);
     boundary_ = BoundaryState{};
 }
 
@@ -248,7 +249,7 @@ void VortexFlow::step(double dt) {
     velocities(blobs_.position, t + dt, b2, k2);
     for (std::size_t k = 0; k < blobs_.size(); ++k) blobs_.position[k] = start.position[k] + 0.5 * dt * (k1[k] + k2[k]);
 
-    // 4. diffusion and the no-entry condition
+    // 4. diffusion and the no-entry condition (pushOutOfBody also moves out the lattice points a remesh put inside)
     diffusion_->diffuse(blobs_, parameters_.nu, dt);
     time_ = t + dt;
     if (merging_) lastMerged_ = merging_->merge(blobs_, motion_->position(time_));
@@ -291,6 +292,7 @@ void VortexFlow::stepWithFreeSurface(double t, double dt) {
     surface_.potential =
         s0.potential + dt / 6.0 * (ks[0].potential + 2.0 * ks[1].potential + 2.0 * ks[2].potential + ks[3].potential);
 
+    // then pushOutOfBody and keepInWater move out the lattice points a remesh put in the body or out of the water
     diffusion_->diffuse(blobs_, parameters_.nu, dt);
     time_ = t + dt;
     if (merging_) lastMerged_ = merging_->merge(blobs_, motion_->position(time_));

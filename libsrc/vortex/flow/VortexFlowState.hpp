@@ -3,7 +3,8 @@
 // the blobs in their order (the velocity and Kelvin sums run in it), the free-surface state, and the impulse at
 // the start of the last step (the force is the difference of impulses over a step). The last step's reported
 // values (force, sheet circulation, creation report) are recomputed by the next step but kept, so the state read
-// back equals the state written. Not kept: the boundary solution, solved anew at every step, and the tank's
+// back equals the state written, and the diffusion model's step count (particleStrengthExchange remeshes every
+// remeshInterval of its steps). Not kept: the boundary solution, solved anew at every step, and the tank's
 // factorised matrix, a cache rebuilt from the geometry.
 #include "vortex/blobs/VortexBlobs.hpp"
 #include "vortex/creation/VorticityCreation.hpp"
@@ -22,6 +23,7 @@ struct VortexFlowState {
     double forceTime = 0.0;
     double sheetCirculation = 0.0;
     CreationReport lastCreation;
+    long diffusionSteps = 0;
 };
 
 }  // namespace op::vortex

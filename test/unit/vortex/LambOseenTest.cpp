@@ -48,7 +48,7 @@ double maxSwirlError(const VortexBlobs& blobs, double gamma, double nu, double t
 }
 
 // RK2 (midpoint) convection by the blobs' own velocity, then core spreading over the step.
-void advance(VortexBlobs& blobs, const Diffusion& diffusion, double nu, double t0, double t1, int steps) {
+void advance(VortexBlobs& blobs, Diffusion& diffusion, double nu, double t0, double t1, int steps) {
     const Treecode tree(0.4, 12);
     const double dt = (t1 - t0) / steps;
     std::vector<Vec2> u;
@@ -73,7 +73,8 @@ TEST_CASE("Lamb-Oseen vortex: core spreading follows the exact diffusion", "[vor
     CHECK(initialError < 1e-3);  // the grid quadrature of an overlapping Gaussian field (h / sigma = 3/4)
 
     const VortexBlobs initial = blobs;
-    advance(blobs, CoreSpreading(), nu, t0, t1, 20);
+    CoreSpreading spreading;
+    advance(blobs, spreading, nu, t0, t1, 20);
     const double error = maxSwirlError(blobs, gamma, nu, t1);
     CAPTURE(initialError, error);
     // what remains is mostly Heun's second-order time error: 2.7e-3 with 10 steps, 7e-4 with 20

@@ -1,10 +1,12 @@
 // VortexFlow's state for a restart: a flow rebuilt from the state of another continues it exactly, under a linear
 // free surface and in unbounded fluid, and a state that does not fit the flow is refused.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "core/Error.hpp"
 #include "vortex/diffusion/CoreSpreading.hpp"
+#include "vortex/diffusion/ParticleStrengthExchange.hpp"
 #include "vortex/flow/VortexFlow.hpp"
 #include "vortex/panels/FlatPlate.hpp"
 #include "vortex/summation/Treecode.hpp"
@@ -17,15 +19,16 @@ const std::string linearSurface =
     "type linear; g 9.81; length 16; depth 3; spacing 0.2; stretchStart 2; growth 1.1; farSpacing 0.4; "
     "wallSpacing 1; dampingLength 4; dampingStrength 3;";
 
-std::unique_ptr<VortexFlow> plateFlow(bool withSurface) {
+std::unique_ptr<VortexFlow> plateFlow(bool withSurface, std::unique_ptr<Diffusion> diffusion = nullptr) {
+    if (!diffusion) diffusion = std::make_unique<CoreSpreading>();
     VortexFlowParameters p;
     p.core = 0.05;
     p.releaseHeight = 0.05;
     auto motion = selectBodyMotion(
         op::Dictionary::fromString("type heave; submergence 1; amplitude 0.3; period 2; rampPeriods 1;"));
-    auto flow = std::make_unique<VortexFlow>(
-        FlatPlate(1.0, 0.02, 10, 2).contour(), std::move(motion), std::make_unique<Treecode>(0.5, 10),
-        std::make_unique<FaceVortexSheet>(true), std::make_unique<CoreSpreading>(), p);
+    auto flow = std::make_unique<VortexFlow>(FlatPlate(1.0, 0.02, 10, 2).contour(), std::move(motion),
+                                             std::make_unique<Treecode>(0.5, 10),
+                                             std::make_unique<FaceVortexSheet>(true), std::move(diffusion), p);
     if (withSurface) flow->setFreeSurface(selectFreeSurface(op::Dictionary::fromString(linearSurface)));
     return flow;
 }
@@ -44,6 +47,7 @@ void checkSameState(const VortexFlowState& a, const VortexFlowState& b) {
     CHECK(a.forceTime == b.forceTime);
     CHECK(a.sheetCirculation == b.sheetCirculation);
     CHECK(a.lastCreation.kelvinCorrection == b.lastCreation.kelvinCorrection);
+    CHECK(a.diffusionSteps == b.diffusionSteps);
 }
 
 }  // namespace
@@ -72,4 +76,40 @@ TEST_CASE("a state that does not fit the flow's free surface is refused", "[vort
     VortexFlowState ragged = withSurface->state();
     ragged.blobs.core.pop_back();
     CHECK_THROWS_WITH(plateFlow(true)->restoreState(ragged), Catch::Contains("arrays of different lengths"));
+}
+
+TEST_CASE("a flow diffused by PSE continues exactly across a remesh after a restart", "[vortex][flow][restart][pse]") {
+    // remeshing every 3 steps: the straight run remeshes after steps 3 and 6, the continued one must too, which it
+    // can only do if the restored state carries the step count (4 at the restart)
+    auto exchange = [] {
+        ExchangeSettings s;
+        s.spacing = 0.04;
+        s.remeshInterval = 3;
+        return std::make_unique<ParticleStrengthExchange>(s);
+    };
+    for (bool withSurface : {true, false}) {
+        INFO((withSurface ? "linear free surface" : "unbounded fluid"));
+        const double dt = 0.03125;
+        auto straight = plateFlow(withSurface, exchange()), first = plateFlow(withSurface, exchange());
+        for (int i = 0; i < 8; ++i) straight->step(dt);
+        for (int i = 0; i < 4; ++i) first->step(dt);
+        CHECK(first->state().diffusionSteps == 4);
+        auto continued = plateFlow(withSurface, exchange());
+        continued->restoreState(first->state());
+        checkSameState(continued->state(), first->state());
+        for (int i = 0; i < 4; ++i) continued->step(dt);
+        REQUIRE(straight->blobs().size() > 100);
+        checkSameState(continued->state(), straight->state());
+        // the remeshing did act: blobs of the lattice's core 1.2 h, besides those released since of the nascent 0.05
+        const auto& cores = straight->blobs().core;
+        CHECK(std::count(cores.begin(), cores.end(), 1.2 * 0.04) > 100);
+        CHECK(std::count(cores.begin(), cores.end(), 0.05) > 0);
+        // a flow restored without the count would remesh after step 6 of its own count instead (steps 2 and 5)
+        auto forgetful = plateFlow(withSurface, exchange());
+        VortexFlowState reset = first->state();
+        reset.diffusionSteps = 0;
+        forgetful->restoreState(reset);
+        for (int i = 0; i < 4; ++i) forgetful->step(dt);
+        CHECK(forgetful->state().blobs.position != straight->state().blobs.position);
+    }
 }
