@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "core/app/CommandLine.hpp"
 #include "core/app/Log.hpp"
@@ -75,6 +76,7 @@ int run(int argc, char** argv) {
         ++time;
         monitor.timeStep(time.value(), time.deltaT(), false);
         flow.step(time.deltaT());
+        if (const std::string report = flow.diffusion().lastStepReport(); !report.empty()) std::cout << report << '\n';
         if (time.timeIndex() > 1) {
             const double t = flow.forceTime();
             const op::Vec2 F = flow.force(), x = flow.motion().position(t), U = flow.motion().velocity(t),

@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "vortex/diffusion/Diffusion.hpp"
+#include "vortex/diffusion/ParticleStrengthExchange.hpp"
 
 namespace op::vortex {
 
@@ -60,6 +61,16 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
           << (freeSurface->bodyAtMeanPosition() ? "mean" : "moving") << " position\n";
     } else {
         s << "Unbounded fluid (freeSurface none)\n";
+    }
+    if (const auto* pse = dynamic_cast<const ParticleStrengthExchange*>(diffusion.get())) {
+        const ExchangeSettings& e = pse->settings();
+        s << "Particle strength exchange: area (" << e.spacing << " m)^2 per element; ";
+        if (e.remeshInterval > 0)
+            s << "remeshing every " << e.remeshInterval << " steps onto a lattice of " << e.spacing << " m, cores "
+              << e.coreRatio * e.spacing << " m, lattice points below " << e.dropThreshold
+              << " of the largest |Gamma| dropped\n";
+        else
+            s << "no remeshing (remeshInterval 0)\n";
     }
     if (merging)
         s << "Merging: blobs of one sign closer than " << merging->separation() << " of their mean core, beyond "

@@ -3,6 +3,7 @@
 // (fixed cores, periodic remeshing) or `none` (inviscid). Random walk is deliberately not offered: its noise makes
 // the forces on the body unusable.
 #include <memory>
+#include <string>
 
 #include "core/selection/Registry.hpp"
 #include "vortex/blobs/VortexBlobs.hpp"
@@ -18,6 +19,8 @@ public:
     // Models that need no count report 0 and ignore setSteps.
     virtual long steps() const { return 0; }
     virtual void setSteps(long) {}
+    // A line for the log about what the last step did besides diffusing (a remesh), or empty.
+    virtual std::string lastStepReport() const { return {}; }
 };
 
 using DiffusionRegistry = Registry<Diffusion, const Dictionary&>;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -99,6 +100,7 @@ void ParticleStrengthExchange::exchangeRates(const VortexBlobs& blobs, const std
 
 void ParticleStrengthExchange::diffuse(VortexBlobs& blobs, double nu, double dt) {
     ++steps_;
+    remeshedLastStep_ = false;
     if (nu > 0.0 && blobs.size() > 0) {
         const double narrowest = *std::min_element(blobs.core.begin(), blobs.core.end());
         const double number = nu * dt / (narrowest * narrowest);
@@ -115,9 +117,21 @@ void ParticleStrengthExchange::diffuse(VortexBlobs& blobs, double nu, double dt)
         for (std::size_t k = 0; k < blobs.size(); ++k) blobs.circulation[k] += 0.5 * nu * dt * (r1[k] + r2[k]);
     }
     // Lattice points inside the body are left there: VortexFlow::step pushes every blob out after diffusion.
-    if (settings_.remeshInterval > 0 && steps_ % settings_.remeshInterval == 0 && blobs.size() > 0)
+    if (settings_.remeshInterval > 0 && steps_ % settings_.remeshInterval == 0 && blobs.size() > 0) {
         lastRemesh_ = remeshOntoLattice(blobs, settings_.spacing, settings_.coreRatio * settings_.spacing,
                                         settings_.dropThreshold);
+        remeshedLastStep_ = true;
+    }
+}
+
+std::string ParticleStrengthExchange::lastStepReport() const {
+    if (!remeshedLastStep_) return {};
+    std::ostringstream s;
+    s << "Remeshed " << lastRemesh_.before << " vortex elements onto " << lastRemesh_.after << " lattice points ("
+      << lastRemesh_.dropped << " dropped below " << settings_.dropThreshold
+      << " of the largest |Gamma|: " << lastRemesh_.discardedMagnitude << " m^2/s of |Gamma|, net "
+      << lastRemesh_.discarded << " m^2/s given to the kept points)";
+    return s.str();
 }
 
 }  // namespace op::vortex

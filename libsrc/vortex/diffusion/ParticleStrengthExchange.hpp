@@ -33,10 +33,12 @@ public:
     void diffuse(VortexBlobs& blobs, double nu, double dt) override;
     long steps() const override { return steps_; }
     void setSteps(long steps) override { steps_ = steps; }
+    std::string lastStepReport() const override;
 
     const ExchangeSettings& settings() const { return settings_; }
-    // The last remesh (before = 0 if none yet), for the log.
+    // The last remesh (before = 0 if none yet) and whether the last step remeshed.
     const RemeshReport& lastRemesh() const { return lastRemesh_; }
+    bool remeshedLastStep() const { return remeshedLastStep_; }
     // dGamma_i/dt / nu for the circulations `gamma` carried by the blobs' positions and cores.
     void exchangeRates(const VortexBlobs& blobs, const std::vector<double>& gamma, std::vector<double>& rate) const;
 
@@ -44,6 +46,7 @@ private:
     ExchangeSettings settings_;
     long steps_ = 0;
     RemeshReport lastRemesh_;
+    bool remeshedLastStep_ = false;
 };
 
 }  // namespace op::vortex

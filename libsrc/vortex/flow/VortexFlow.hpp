@@ -78,6 +78,7 @@ public:
     VortexBlobs& blobs() { return blobs_; }
     const PotentialSolver& potential() const { return solver_; }
     const BodyMotion& motion() const { return *motion_; }
+    const Diffusion& diffusion() const { return *diffusion_; }
     const VortexFlowParameters& parameters() const { return parameters_; }
     Vec2 bodyPosition() const { return motion_->position(time_); }
     // Boundary solution at the start of the last step (slip = the bound sheet before release).

@@ -29,6 +29,7 @@ const std::string linearSurface =
     "freeSurface { type linear; g 9.81; length 16; depth 3; spacing 0.2; stretchStart 2; growth 1.1; "
     "farSpacing 0.4; wallSpacing 1; dampingLength 4; dampingStrength 3; gauges (-2 2); vortexClearance 0.3; }\n";
 const std::string noSurface = "freeSurface { type none; }\n";
+const std::string coreSpreading = "diffusion { type coreSpreading; }\n";
 
 std::string readText(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -51,7 +52,7 @@ struct VortexPlateCase {
     double deltaT;
 
     VortexPlateCase(const fs::path& root, const std::string& name, const std::string& freeSurface,
-                    double deltaT = 0.03125)
+                    double deltaT = 0.03125, const std::string& diffusion = coreSpreading)
         : dir(root / name), deltaT(deltaT) {
         fs::create_directories(dir / "system");
         fs::create_directories(dir / "constant");
@@ -61,7 +62,7 @@ struct VortexPlateCase {
                "motion { type heave; submergence 1; amplitude 0.3; period 2; rampPeriods 1; }\n";
         std::ofstream(dir / "system" / "vortexSchemes")
             << "summation { type treecode; }\nvorticityCreation { type faceSheetAndCorners; }\n"
-               "diffusion { type coreSpreading; }\nnascentCore 0.05;\n"
+            << diffusion << "nascentCore 0.05;\n"
             << freeSurface;
         setControls("latestTime", 0.0, 1.0);
     }
@@ -97,10 +98,11 @@ struct TemporaryFolder {
     ~TemporaryFolder() { fs::remove_all(dir); }
 };
 
-void checkRestartContinuesBitForBit(const std::string& freeSurface, double deltaT = 0.03125) {
+void checkRestartContinuesBitForBit(const std::string& freeSurface, double deltaT = 0.03125,
+                                    const std::string& diffusion = coreSpreading) {
     TemporaryFolder tmp;
-    const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT),
-        restarted(tmp.dir, "restarted", freeSurface, deltaT);
+    const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT, diffusion),
+        restarted(tmp.dir, "restarted", freeSurface, deltaT, diffusion);
     REQUIRE(straight.run(1) == 0);
     restarted.setControls("latestTime", 0.0, 0.5);
     REQUIRE(restarted.run(1) == 0);
@@ -152,6 +154,14 @@ TEST_CASE("a restart continues bit for bit with a deltaT that is not a binary fr
     // 0.04 s, the heavingPlate tutorial's: the first run stops at a write time (0.5), which the straight run lands
     // on exactly too, so both take the same steps
     checkRestartContinuesBitForBit(noSurface, 0.04);
+}
+
+TEST_CASE("a restart with particle strength exchange continues bit for bit across its remeshes",
+          "[vortex][restart][pse]") {
+    // remeshing every 3 steps of 1/32 s: the restart at 0.5 is after step 16, one step past a remesh, so the
+    // continued run remeshes in phase (steps 18, 21, ...) only if uniform/vortexFlow kept the count
+    checkRestartContinuesBitForBit(
+        noSurface, 0.03125, "diffusion { type particleStrengthExchange; remeshSpacing 0.04; remeshInterval 3; }\n");
 }
 
 TEST_CASE("a damaged restart folder stops the run, naming the file, before any output is touched",
