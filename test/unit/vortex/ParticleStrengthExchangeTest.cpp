@@ -71,7 +71,7 @@ TEST_CASE("PSE: the kernel gives the Laplacian of a quadratic field", "[vortex][
     // Lap(x^2 + 2 z^2) = 6. The Gaussian eta's second moment makes the integral exact for a quadratic, so what is
     // left is the lattice quadrature (Poisson summation): the four nearest aliases, eta's transform at 2 pi / h,
     // 4 exp(-pi^2 r^2) with r = eps / h, twice differentiated by the quadratic's z^2, which brings (pi r)^2:
-    // |error| / 6 < 16 (pi r)^2 exp(-pi^2 r^2), 1.5e-4 at r = 1.2 (the default) and 1e-15 at r = 2, where the
+    // |error| / 6 < 16 (pi r)^2 exp(-pi^2 r^2), 1.5e-4 at r = 1.2 (the default) and 5e-15 at r = 2, where the
     // round-off of the ~800 terms, a few times their sum, is what is left.
     const double atTwo = quadraticRate(0.01, 0.02), atDefault = quadraticRate(0.01, 0.012);
     CAPTURE(atTwo - 6.0, atDefault - 6.0);
@@ -155,8 +155,9 @@ TEST_CASE("PSE: a Lamb-Oseen vortex converges as eps^2 with remeshing", "[vortex
 
 TEST_CASE("PSE beside core spreading on the Lamb-Oseen vortex", "[vortex][diffusion][pse]") {
     // Core spreading diffuses an isolated Gaussian exactly, so on this case it only carries the time error of the
-    // convection; the exchange converges to the same answer at its own eps^2 rate. The two must agree within the
-    // exchange's predicted error plus core spreading's 2e-3 (LambOseenTest), and core spreading be the closer.
+    // convection; the exchange converges to the same answer at its own eps^2 rate. Each is held to the exact vortex
+    // within its own bound (core spreading's 2e-3 from LambOseenTest, the exchange's predicted error plus 15 %), so
+    // the two agree within the sum; on this case core spreading is the closer, as it must be.
     const double gamma = 1.0, nu = 0.01, t0 = 0.25, t1 = 0.5, eps = 0.04;
     VortexBlobs blobs = lambOseenBlobs(gamma, nu, t0, t1, eps / 1.2, eps);
     CoreSpreading spreading;
