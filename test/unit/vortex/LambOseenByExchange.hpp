@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "vortex/blobs/BlobKernel.hpp"
 #include "vortex/diffusion/ParticleStrengthExchange.hpp"
 #include "vortex/summation/Treecode.hpp"
 
@@ -72,6 +73,33 @@ inline double predictedSwirlError(double eps, double gamma, double nu, double t0
     return err / peak;
 }
 
+// Largest error of the blobs' vorticity at the probes, relative to the exact peak Gamma / (pi a).
+inline double maxVorticityError(const VortexBlobs& blobs, double gamma, double nu, double t) {
+    const double a = 4 * nu * t;
+    double err = 0.0;
+    for (const Vec2& x : swirlProbes()) {
+        double omega = 0.0;
+        for (std::size_t k = 0; k < blobs.size(); ++k)
+            omega += blobVorticity((x - blobs.position[k]).squaredNorm(), blobs.circulation[k], blobs.core[k]);
+        err = std::max(err, std::abs(omega - gamma / (pi * a) * std::exp(-x.squaredNorm() / a)));
+    }
+    return err / (gamma / (pi * a));
+}
+
+// The vorticity's leading error (see predictedSwirlError), (eps^2 / 8) nu (t1 - t0) Lap^2 omega(t1), with
+//   Lap^2 exp(-r^2 / a) = (16 / a^2) (xi^2 - 4 xi + 2) exp(-xi),  xi = r^2 / a,
+// at the probes, relative to the peak Gamma / (pi a): 4 eps^2 nu (t1 - t0) / a^2 at the centre.
+inline double predictedVorticityError(double eps, double nu, double t0, double t1) {
+    const double a = 4 * nu * t1;
+    double err = 0.0;
+    for (const Vec2& x : swirlProbes()) {
+        const double xi = x.squaredNorm() / a;
+        err = std::max(
+            err, std::abs(eps * eps / 8 * nu * (t1 - t0) * 16 / (a * a) * (xi * xi - 4 * xi + 2) * std::exp(-xi)));
+    }
+    return err;
+}
+
 // Midpoint convection by the blobs' own velocity, then diffusion over the step (the vortex is axisymmetric, so the
 // two commute and the splitting adds no error).
 inline void advance(VortexBlobs& blobs, Diffusion& diffusion, double nu, double dt, int steps) {
@@ -89,6 +117,7 @@ inline void advance(VortexBlobs& blobs, Diffusion& diffusion, double nu, double 
 
 struct LambOseenRun {
     double error = 0.0, predicted = 0.0, seconds = 0.0, circulation = 0.0;
+    double vorticityError = 0.0, vorticityPredicted = 0.0;
     std::size_t blobs = 0;
 };
 
@@ -110,6 +139,8 @@ inline LambOseenRun lambOseenByExchange(double eps, int steps = 20, int interval
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.error = maxSwirlError(blobs, gamma, nu, t1);
     run.predicted = predictedSwirlError(eps, gamma, nu, t0, t1);
+    run.vorticityError = maxVorticityError(blobs, gamma, nu, t1);
+    run.vorticityPredicted = predictedVorticityError(eps, nu, t0, t1);
     run.circulation = blobs.totalCirculation();
     run.blobs = blobs.size();
     return run;

@@ -148,6 +148,10 @@ TEST_CASE("PSE: a Lamb-Oseen vortex converges as eps^2 with remeshing", "[vortex
             fine.blobs, rate);
     CHECK(coarse.error == Approx(coarse.predicted).epsilon(0.15));
     CHECK(fine.error == Approx(fine.predicted).epsilon(0.15));
+    // the vorticity profile too, against its own leading error (predictedVorticityError, 23.5 eps^2 at the centre)
+    CAPTURE(coarse.vorticityError, coarse.vorticityPredicted, fine.vorticityError, fine.vorticityPredicted);
+    CHECK(coarse.vorticityError == Approx(coarse.vorticityPredicted).epsilon(0.15));
+    CHECK(fine.vorticityError == Approx(fine.vorticityPredicted).epsilon(0.15));
     CHECK(rate == Approx(2.0).margin(std::log2(1.15 / 0.85)));
     CHECK(coarse.circulation == Approx(1.0).epsilon(1e-14));
     CHECK(fine.circulation == Approx(1.0).epsilon(1e-14));

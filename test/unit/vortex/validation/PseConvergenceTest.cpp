@@ -57,20 +57,24 @@ double difference(const std::vector<Vec2>& u, const std::vector<Vec2>& reference
 
 TEST_CASE("PSE: the Lamb-Oseen error falls as eps^2 over three levels", "[vortex][diffusion][pse]") {
     // The step halves with eps, so that Heun's time error falls as eps^2 too and the rate is the exchange's own.
-    // Against the predicted 13.5 eps^2 (predictedSwirlError): within 15 % at eps = 0.04 (the unit test's argument:
-    // remeshing 12 %, the next term of the symbol 4 %); at 0.01 within 5 %: the remeshing's share falls as h^2
-    // times the number of remeshes, 12 % / 4 x 4 / 4 ... = 3 %, the time error stays 1.3 % of the exchange's
-    // (halving the step at eps = 0.02 moved the error by 2e-4 from 20 steps), the symbol's next term is 0.25 %.
+    // The swirl error against its predicted 13.5 eps^2 (predictedSwirlError), the vorticity's against 23.5 eps^2
+    // (predictedVorticityError): within 15 % at eps = 0.04 (the unit test's argument: remeshing 12 %, the next term
+    // of the symbol 4 %); at 0.01 within 5 %: the remeshing's share goes as h^2 times the number of remeshes,
+    // 12 % x 4 / 16 = 3 %, the time error stays 1.3 % of the exchange's (from 20 to 40 steps at eps = 0.02 the
+    // error moved by 2e-4), the symbol's next term is 0.25 %.
     const LambOseenRun runs[3] = {lambOseenByExchange(0.04, 20), lambOseenByExchange(0.02, 40),
                                   lambOseenByExchange(0.01, 80)};
     const double rate01 = std::log2(runs[0].error / runs[1].error), rate12 = std::log2(runs[1].error / runs[2].error);
     for (const LambOseenRun& r : runs) {
         CAPTURE(r.blobs, r.error, r.predicted, r.error / r.predicted, r.seconds);
+        CAPTURE(r.vorticityError, r.vorticityPredicted, r.vorticityError / r.vorticityPredicted);
         CHECK(r.error == Approx(r.predicted).epsilon(0.15));
+        CHECK(r.vorticityError == Approx(r.vorticityPredicted).epsilon(0.15));
         CHECK(r.circulation == Approx(1.0).epsilon(1e-14));
     }
     CAPTURE(rate01, rate12);
     CHECK(runs[2].error == Approx(runs[2].predicted).epsilon(0.05));
+    CHECK(runs[2].vorticityError == Approx(runs[2].vorticityPredicted).epsilon(0.05));
     CHECK(rate01 == Approx(2.0).margin(std::log2(1.15 / 0.85)));
     CHECK(rate12 == Approx(2.0).margin(std::log2(1.15 / 0.95)));
 }
