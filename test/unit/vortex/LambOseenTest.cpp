@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "LambOseenByExchange.hpp"
 #include "vortex/diffusion/CoreSpreading.hpp"
 #include "vortex/summation/Treecode.hpp"
 
@@ -12,10 +13,6 @@ using op::Vec2;
 constexpr double pi = std::numbers::pi;
 
 namespace {
-
-double exactSwirl(double gamma, double nu, double t, double r) {
-    return gamma / (2 * pi * r) * (1.0 - std::exp(-r * r / (4 * nu * t)));
-}
 
 // Blobs of core sigma0 on a grid of spacing h carrying the Lamb-Oseen vorticity of time t0 - sigma0^2/(4 nu):
 // convolved with their Gaussian cores they give the vortex at t0.
@@ -30,21 +27,6 @@ VortexBlobs lambOseenBlobs(double gamma, double nu, double t0, double h, double 
             blobs.add(x, gamma / (pi * s2) * std::exp(-x.squaredNorm() / s2) * h * h, sigma0);
         }
     return blobs;
-}
-
-double maxSwirlError(const VortexBlobs& blobs, double gamma, double nu, double t) {
-    std::vector<Vec2> probes;
-    for (double r = 0.02; r < 0.5; r += 0.02) probes.push_back(r * Vec2(std::cos(0.3 + 7 * r), std::sin(0.3 + 7 * r)));
-    std::vector<Vec2> u;
-    Treecode(0.4, 14).velocities(blobs, probes, u);
-    double err = 0.0, peak = 0.0;
-    for (std::size_t i = 0; i < probes.size(); ++i) {
-        const double r = probes[i].norm();
-        const Vec2 exact = exactSwirl(gamma, nu, t, r) * Vec2(-probes[i].y(), probes[i].x()) / r;
-        err = std::max(err, (u[i] - exact).norm());
-        peak = std::max(peak, exact.norm());
-    }
-    return err / peak;
 }
 
 // RK2 (midpoint) convection by the blobs' own velocity, then core spreading over the step.
@@ -69,13 +51,13 @@ TEST_CASE("Lamb-Oseen vortex: core spreading follows the exact diffusion", "[vor
     const double gamma = 1.0, nu = 0.01, t0 = 0.25, t1 = 0.5;  // core radius sqrt(4 nu t) from 0.1 to 0.14
     VortexBlobs blobs = lambOseenBlobs(gamma, nu, t0, 0.03, 0.04);
     INFO(blobs.size() << " blobs");
-    const double initialError = maxSwirlError(blobs, gamma, nu, t0);
+    const double initialError = lambOseen::maxSwirlError(blobs, gamma, nu, t0);
     CHECK(initialError < 1e-3);  // the grid quadrature of an overlapping Gaussian field (h / sigma = 3/4)
 
     const VortexBlobs initial = blobs;
     CoreSpreading spreading;
     advance(blobs, spreading, nu, t0, t1, 20);
-    const double error = maxSwirlError(blobs, gamma, nu, t1);
+    const double error = lambOseen::maxSwirlError(blobs, gamma, nu, t1);
     CAPTURE(initialError, error);
     // what remains is mostly Heun's second-order time error: 2.7e-3 with 10 steps, 7e-4 with 20
     CHECK(error < 2e-3);
@@ -83,7 +65,7 @@ TEST_CASE("Lamb-Oseen vortex: core spreading follows the exact diffusion", "[vor
 
     // Without diffusion the axisymmetric vortex would keep its t0 profile, far from the exact t1 one: the test can
     // fail (convection alone only rotates it).
-    CHECK(maxSwirlError(initial, gamma, nu, t1) > 0.05);
+    CHECK(lambOseen::maxSwirlError(initial, gamma, nu, t1) > 0.05);
 }
 
 TEST_CASE("core splitting keeps circulation and the first and second moments", "[vortex][diffusion]") {
