@@ -21,8 +21,8 @@ foreach(allrun IN LISTS tutorial_allruns)
                        ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
 endforeach()
 
-# Validation 4 of the vortex method: the heaving plate's C_D against Keulegan-Carpenter's KC^(-1/3) law, KC = 2..16
-# (about 9 minutes on one core, beside the other tests).
+# Validation 4 of the vortex method: the heaving plate's C_D against Keulegan-Carpenter's KC^(-1/3) law, KC = 2..20
+# (about 10 minutes on one core, beside the other tests).
 if(TARGET vortexPlate)
   add_test(NAME "tutorial: vortexPlate/heavingPlate KC sweep"
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial ${CMAKE_SOURCE_DIR}/tutorials/vortexPlate/heavingPlate
