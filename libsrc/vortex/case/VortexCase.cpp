@@ -37,7 +37,14 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
     auto freeSurface = selectFreeSurface(schemes.subDict("freeSurface"));
     std::unique_ptr<BlobMerging> merging;
-    if (const Dictionary* m = schemes.subDictPtr("merging")) merging = std::make_unique<BlobMerging>(*m);
+    if (const Dictionary* m = schemes.subDictPtr("merging")) {
+        // merged blobs leave the remeshing lattice and grow their cores: the two do not mix
+        if (schemes.subDict("diffusion").get<std::string>("type") == "particleStrengthExchange")
+            schemes.failAt("merging",
+                           "merging does not mix with particleStrengthExchange diffusion (it moves blobs off "
+                           "the remeshing lattice and grows their cores); remove merging or use coreSpreading");
+        merging = std::make_unique<BlobMerging>(*m);
+    }
     std::optional<VorticityGrid> grid;
     if (const Dictionary* g = schemes.subDictPtr("vorticityGrid")) grid = VorticityGrid::fromDictionary(*g);
 

@@ -68,6 +68,20 @@ TEST_CASE("a misspelt key, an unknown model or a missing file stops the case", "
                           Catch::Contains("freeSurface") && Catch::Contains("missing"));
     }
     {
+        std::string s = goodSchemes;
+        s.replace(s.find("type coreSpreading;"), 19, "type particleStrengthExchange; remeshSpacing 0.04;");
+        TemporaryCase c(s + "merging { bodyDistance 1; }\n");
+        CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0), Catch::Contains("vortexSchemes:6") &&
+                                                                      Catch::Contains("merging") &&
+                                                                      Catch::Contains("particleStrengthExchange"));
+    }
+    {
+        TemporaryCase c(goodSchemes + "merging { bodyDistance 1; }\n");  // with core spreading it is read
+        auto vc = op::vortex::readVortexCase(c.dir, 0.0);
+        REQUIRE(vc.flow->merging());
+        CHECK(vc.flow->merging()->bodyDistance() == 1.0);
+    }
+    {
         TemporaryCase c(goodSchemes);
         fs::remove(c.dir / "constant" / "fluidProperties");
         CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0), Catch::Contains("fluidProperties: file not found"));
