@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 
+#include "SummationTestBlobs.hpp"
 #include "core/Error.hpp"
 #include "vortex/summation/DirectSummation.hpp"
 #include "vortex/summation/FastMultipole.hpp"
@@ -19,29 +20,10 @@ using op::Vec2;
 
 namespace {
 
-VortexBlobs clusteredBlobs(int n, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> box(-1.0, 1.0), gamma(-1.0, 1.0);
-    std::normal_distribution<double> cluster(0.0, 0.05);
-    VortexBlobs blobs;
-    for (int k = 0; k < n; ++k) {
-        // half uniform, half in a tight cluster (a shed vortex), with cores from 0.005 to 0.05 (older blobs
-        // have spread), to exercise deep trees, overlapping cores and the Gaussian cut-off
-        const Vec2 x = k % 2 ? Vec2(box(rng), 0.5 * box(rng)) : Vec2(0.3 + cluster(rng), -0.2 + cluster(rng));
-        blobs.add(x, gamma(rng) / n, 0.005 + 0.045 * std::abs(box(rng)));
-    }
-    return blobs;
-}
+using summationTest::boundScale;
 
-// (1/2pi) sum |Gamma_k| / r_k at each target: the scale of the error bound
-std::vector<double> boundScale(const VortexBlobs& blobs, const std::vector<Vec2>& targets) {
-    std::vector<double> scale(targets.size(), 0.0);
-    for (std::size_t i = 0; i < targets.size(); ++i)
-        for (std::size_t k = 0; k < blobs.size(); ++k) {
-            const double r = (targets[i] - blobs.position[k]).norm();
-            if (r > 0.0) scale[i] += std::abs(blobs.circulation[k]) / (2.0 * std::numbers::pi * r);
-        }
-    return scale;
+VortexBlobs clusteredBlobs(int n, unsigned seed) {
+    return summationTest::clusteredBlobs(n, seed, 0.0, true);
 }
 
 void checkAgainstDirect(const VortexBlobs& blobs, const std::vector<Vec2>& targets, bool targetsAreBlobs) {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
 
+#include "SummationTestBlobs.hpp"
 #include "core/Error.hpp"
 #include "vortex/summation/DirectSummation.hpp"
 #include "vortex/summation/Treecode.hpp"
@@ -13,36 +13,13 @@
 using namespace op::vortex;
 using op::Vec2;
 
-namespace {
-
-VortexBlobs randomBlobs(int n, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> box(-1.0, 1.0), gamma(-1.0, 1.0);
-    std::normal_distribution<double> cluster(0.0, 0.05);
-    VortexBlobs blobs;
-    for (int k = 0; k < n; ++k) {
-        // half uniform, half in a tight cluster (a shed vortex), to exercise deep trees and overlapping cores
-        const Vec2 x = k % 2 ? Vec2(box(rng), 0.5 * box(rng)) : Vec2(0.3 + cluster(rng), -0.2 + cluster(rng));
-        blobs.add(x, gamma(rng) / n, 0.01);
-    }
-    return blobs;
-}
-
-}  // namespace
-
 TEST_CASE("treecode: error within the truncation bound and falling with the order", "[vortex][summation]") {
-    const VortexBlobs blobs = randomBlobs(1500, 7);
+    const VortexBlobs blobs = summationTest::clusteredBlobs(1500, 7, 0.01);
     std::vector<Vec2> targets = blobs.position;
     targets.push_back(Vec2(5.0, 5.0));  // a far target and one on top of a blob's centre are both covered
     std::vector<Vec2> exact, approx;
     DirectSummation().velocities(blobs, targets, exact);
-    // the per-target bound's scale, (1/2pi) sum |Gamma_k| / r_k
-    std::vector<double> scale(targets.size(), 0.0);
-    for (std::size_t i = 0; i < targets.size(); ++i)
-        for (std::size_t k = 0; k < blobs.size(); ++k) {
-            const double r = (targets[i] - blobs.position[k]).norm();
-            if (r > 0.0) scale[i] += std::abs(blobs.circulation[k]) / (2.0 * std::numbers::pi * r);
-        }
+    const std::vector<double> scale = summationTest::boundScale(blobs, targets);  // the per-target bound's scale
     double maxExact = 0.0;
     for (const Vec2& u : exact) maxExact = std::max(maxExact, u.norm());
     for (double theta : {0.3, 0.6}) {
