@@ -5,11 +5,13 @@
 //   start folder's state when the run continues from a written time folder (VortexRestart.hpp)
 //   while t < endTime:
 //       solve the panel potential; release the bound sheet as blobs (Case 2, 3); convect (Heun); diffuse
-//       force (impulse of all vorticity, or the linear pressure force) -> postProcessing/forces/<startTime>/force.dat
+//       force (impulse of all vorticity, or the linear pressure force; in unbounded fluid also by pressure
+//       integration with the vorticity) -> postProcessing/forces/<startTime>/force.dat
 //       free surface: volume and gauges -> postProcessing/freeSurface/<startTime>/surface.dat
 //       write vortex elements and panels (and the vorticity grid, if set) at write times
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -56,10 +58,12 @@ int run(int argc, char** argv) {
         return 0;
     }
     op::vortex::VortexOutput output(time, vortexCase.grid);
-    op::OutputFile forces(cmd.caseDir(), "forces", time.startTimeName(), "force.dat",
-                          "# time Fx Fz [N/m] body_x body_z U_x U_z a_x a_z elements totalCirculation "
-                          "sumAbsCirculation sheetCirculation kelvinCorrection moment [N m/m, about the body centre, "
-                          "counter-clockwise in (x z)] angle [rad]");
+    op::OutputFile forces(
+        cmd.caseDir(), "forces", time.startTimeName(), "force.dat",
+        "# time Fx Fz [N/m] body_x body_z U_x U_z a_x a_z elements totalCirculation "
+        "sumAbsCirculation sheetCirculation kelvinCorrection moment [N m/m, about the body centre, "
+        "counter-clockwise in (x z)] angle [rad] FxPressure FzPressure [N/m, by pressure integration with the "
+        "vorticity; nan where not available]");
 
     std::unique_ptr<op::OutputFile> surfaceFile;
     if (const op::vortex::FreeSurface* fs = flow.freeSurface()) {
@@ -87,9 +91,11 @@ int run(int argc, char** argv) {
                                      "; reduce deltaT");
             double sumAbs = 0.0;
             for (double g : flow.blobs().circulation) sumAbs += std::abs(g);
+            const op::Vec2 Fp = flow.hasBernoulliForce() ? flow.bernoulliForce()
+                                                         : op::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
             forces.row(t, F.x(), F.y(), x.x(), x.y(), U.x(), U.y(), a.x(), a.y(), flow.blobs().size(),
                        flow.blobs().totalCirculation(), sumAbs, flow.sheetCirculation(),
-                       flow.lastCreation().kelvinCorrection, flow.moment(), flow.motion().angle(t));
+                       flow.lastCreation().kelvinCorrection, flow.moment(), flow.motion().angle(t), Fp.x(), Fp.y());
         }
         if (surfaceFile) {
             const op::vortex::FreeSurface& fs = *flow.freeSurface();

@@ -87,6 +87,10 @@ std::string vortexFlowDictionary(const VortexFlow& flow, const std::string& time
     os << "angularImpulse      " << exact(s.angularImpulse)
        << ";   // [kg m/s per m] at impulseTime, about the origin\n";
     os << "moment              " << exact(s.moment) << ";   // [N m/m] at forceTime, about the body's centre\n";
+    os << "pressureForceAtStart " << exact(s.pressureForceAtStart)
+       << ";   // [N/m] by pressure integration, at impulseTime\n";
+    os << "pressureForce       " << exact(s.pressureForce) << ";   // [N/m] the same at forceTime\n";
+    os << "pressureForceSamples " << s.pressureForceSamples << ";\n";
     os << "sheetCirculation    " << exact(s.sheetCirculation) << ";\n";
     os << "released            " << exact(s.lastCreation.released) << ";\n";
     os << "kelvinCorrection    " << exact(s.lastCreation.kelvinCorrection) << ";\n";
@@ -131,6 +135,10 @@ VortexFlowState readVortexRestart(const Time& time, const VortexFlow& flow) {
     // absent from folders written before the moment was computed
     s.angularImpulse = d.getOrDefault<double>("angularImpulse", 0.0);
     s.moment = d.getOrDefault<double>("moment", 0.0);
+    // absent from folders written before the pressure-integration force (its first row after such a restart is nan)
+    s.pressureForceAtStart = d.getOrDefault<Vec2>("pressureForceAtStart", Vec2::Zero());
+    s.pressureForce = d.getOrDefault<Vec2>("pressureForce", Vec2::Zero());
+    s.pressureForceSamples = d.getOrDefault<int>("pressureForceSamples", 0, atLeast(0));
     s.sheetCirculation = d.get<double>("sheetCirculation");
     s.lastCreation.released = d.get<double>("released");
     s.lastCreation.kelvinCorrection = d.get<double>("kelvinCorrection");

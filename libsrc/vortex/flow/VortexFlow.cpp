@@ -7,6 +7,7 @@
 
 #include "core/Error.hpp"
 #include "vortex/flow/SurfaceSlip.hpp"
+#include "vortex/forces/BernoulliPressure.hpp"
 
 namespace op::vortex {
 
@@ -89,6 +90,9 @@ VortexFlowState VortexFlow::state() const {
                       force_, forceTime_, sheetCirculation_, lastCreation_, diffusion_->steps()};
     s.angularImpulse = angularImpulse_;
     s.moment = moment_;
+    s.pressureForceAtStart = bernoulliAtStart_;
+    s.pressureForce = bernoulliForce_;
+    s.pressureForceSamples = bernoulliSamples_;
     return s;
 }
 
@@ -114,6 +118,9 @@ void VortexFlow::restoreState(VortexFlowState state) {
     diffusion_->setSteps(state.diffusionSteps);
     angularImpulse_ = state.angularImpulse;
     moment_ = state.moment;
+    bernoulliAtStart_ = state.pressureForceAtStart;
+    bernoulliForce_ = state.pressureForce;
+    bernoulliSamples_ = state.pressureForceSamples;
     boundary_ = BoundaryState{};
 }
 
@@ -267,6 +274,20 @@ Vec2 VortexFlow::pressureForce(double t) const {
     return parameters_.rho * F;
 }
 
+void VortexFlow::updateBernoulliForce(double t, const BoundaryState& b, const std::vector<Vec2>& blobVelocity) {
+    if (motion_->angle(t) != 0.0 || motion_->angularVelocity(t) != 0.0) {
+        bernoulliSamples_ = 0;
+        return;
+    }
+    const Vec2 F = bernoulliPressure(solver_, motion_->position(t), motion_->velocity(t), motion_->acceleration(t),
+                                     b.slip, blobs_, blobVelocity, parameters_.rho)
+                       .force;
+    // the impulse force belongs to the middle of the last step: so does the mean of this one at its two ends
+    bernoulliForce_ = 0.5 * (bernoulliAtStart_ + F);
+    bernoulliAtStart_ = F;
+    ++bernoulliSamples_;
+}
+
 VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) const {
     Vec2 p = Vec2::Zero();
     double angular = 0.0;  // (1/2) int |x|^2 omega dA over the blobs, the bound sheet and the body's interior
@@ -338,6 +359,7 @@ void VortexFlow::step(double dt) {
         return;
     }
     if (blobs_.size() == 0) {
+        updateBernoulliForce(t, boundary_, {});
         time_ = t + dt;
         return;
     }
@@ -346,6 +368,7 @@ void VortexFlow::step(double dt) {
     const BoundaryState b1 = creation_->releases() ? solveBoundary(t, blobs_) : boundary_;
     std::vector<Vec2> k1, k2;
     velocities(blobs_.position, t, b1, k1);
+    updateBernoulliForce(t, b1, k1);
     const VortexBlobs start = blobs_;
     for (std::size_t k = 0; k < blobs_.size(); ++k) blobs_.position[k] = start.position[k] + dt * k1[k];
     const BoundaryState b2 = solveBoundary(t + dt, blobs_);

@@ -24,6 +24,13 @@
 // adds no differencing noise to the force. With a moving body under the free surface the impulse formula is kept,
 // phi being the tank's: its -rho d(int phi n ds)/dt is the potential part's pressure integral up to a term
 // quadratic in the surface velocities, and the blobs' impulse ignores their images in the surface and walls.
+// Beside it, in unbounded fluid for a body that does not turn, the force by pressure integration with the
+// vorticity (BernoulliPressure.hpp: the Bernoulli function from one more back-substitution, no time difference),
+// taken at the start of each Heun step with the blobs just released and their first-stage velocities (no extra
+// velocity sum), and averaged over the step's two ends to the impulse force's time. It is exact where the impulse
+// is (no vorticity; inviscid blobs off the wall) and right on attached flow where the impulse is not (a cylinder at
+// KC = 0.06 in Case 2: C_a 1.00 against 1.82), but over-predicts the plate's drag (blobs straddling its faces):
+// it is output and reported, not the force that validates.
 // Moment (about the body's centre): the same from the angular impulse (1/2) rho int |x|^2 omega dA, the bound
 // sheet with the body's velocity U_b + Omega x r and the turning interior (vorticity 2 Omega), plus the rate of
 // the body's own angular momentum, less x_c x F; with the same approximation under a free surface.
@@ -112,6 +119,11 @@ public:
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs, const SurfaceState& surface) const;
     // The linear pressure force rho int (dphi/dt) n ds at time t (mean-position body under a free surface).
     Vec2 pressureForce(double t) const;
+    // In unbounded fluid, for a body that does not turn: the force by pressure integration with the vorticity
+    // (BernoulliPressure.hpp), at forceTime() (the mean of its values at the two ends of the last step), beside
+    // the impulse force; hasBernoulliForce() says whether there is one.
+    bool hasBernoulliForce() const { return bernoulliSamples_ >= 2; }
+    Vec2 bernoulliForce() const { return bernoulliForce_; }
 
 private:
     struct Impulse {
@@ -121,6 +133,8 @@ private:
     Impulse totalImpulse(double t, const BoundaryState& b) const;
     // U_b + Omega x r at the panel midpoints of the posed contour (U_b itself when the body does not turn).
     std::vector<Vec2> panelVelocities(double t, const BodyContour& contour) const;
+    // The Bernoulli-pressure force at t (blobs_ as they are, with their velocities and the slip of b).
+    void updateBernoulliForce(double t, const BoundaryState& b, const std::vector<Vec2>& blobVelocity);
     void pushOutOfBody(double t);
     void keepInWater();
     void stepWithFreeSurface(double t, double dt);
@@ -153,6 +167,8 @@ private:
     mutable double posedAngle_ = 0.0;
     double polarMoment_ = 0.0, rotationArea_ = 0.0;  // J_c = int |x - x_c|^2 dA and A of the section
     double moment_ = 0.0, angularImpulse_ = 0.0;
+    Vec2 bernoulliForce_ = Vec2::Zero(), bernoulliAtStart_ = Vec2::Zero();
+    int bernoulliSamples_ = 0;
 };
 
 }  // namespace op::vortex

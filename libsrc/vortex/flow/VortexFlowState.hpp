@@ -26,6 +26,10 @@ struct VortexFlowState {
     long diffusionSteps = 0;
     double angularImpulse = 0.0;  // at impulseTime, about the origin
     double moment = 0.0;          // at forceTime, about the body's centre
+    // the pressure-integration force (unbounded fluid): its value at impulseTime, the mean over the last step, and
+    // how many values there have been (the mean needs two)
+    Vec2 pressureForceAtStart = Vec2::Zero(), pressureForce = Vec2::Zero();
+    int pressureForceSamples = 0;
 };
 
 }  // namespace op::vortex
