@@ -84,6 +84,17 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     p.core = schemes.get<double>("nascentCore", greaterThan(0.0));
     p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
     auto freeSurface = selectFreeSurface(schemes.subDict("freeSurface"));
+    // the impulse without (exclude) or with (include, the earlier builds) the blobs' vorticity inside the body
+    p.excludeInteriorVorticity = schemes.getChoice("interiorVorticity", {"exclude", "include"}, "exclude") == "exclude";
+    // the force by pressure integration beside the impulse force (BernoulliPressure.hpp): a diagnostic that costs
+    // one more back-substitution and a panels x elements sum per step
+    p.pressureForce = schemes.getChoice("pressureForce", {"none", "bernoulliFunction"}, "none") == "bernoulliFunction";
+    if (p.pressureForce && freeSurface)
+        schemes.failAt("pressureForce",
+                       "bernoulliFunction is for unbounded fluid (freeSurface { type none; }); "
+                       "under a free surface use none");
+    if (p.pressureForce && motion->rotates())
+        schemes.failAt("pressureForce", "bernoulliFunction is for a body that does not turn; with roll use none");
     std::unique_ptr<BlobMerging> merging;
     if (const Dictionary* m = schemes.subDictPtr("merging")) {
         // merged blobs leave the remeshing lattice and grow their cores: the two do not mix
@@ -139,6 +150,15 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
           << merging->bodyDistance() << " m of the body\n";
     else
         s << "No merging (no merging in system/vortexSchemes)\n";
+    s << "Force: "
+      << (freeSurface && freeSurface->bodyAtMeanPosition() ? "the linear pressure integral (acceleration potential)"
+          : p.excludeInteriorVorticity                     ? "impulse of the vorticity in the water"
+                                                           : "impulse of all vorticity (interiorVorticity "
+                                                             "include)")
+      << (p.pressureForce
+              ? "; and by pressure integration (pressureForce bernoulliFunction, columns FxPressure FzPressure)"
+              : "")
+      << "\n";
     s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
     if (freeSurface) checkBodyStaysInTank(contour, *motion, *freeSurface, body.subDict("motion"));

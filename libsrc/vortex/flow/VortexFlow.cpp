@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "vortex/flow/SurfaceSlip.hpp"
 #include "vortex/forces/BernoulliPressure.hpp"
+#include "vortex/forces/InteriorVorticity.hpp"
 
 namespace op::vortex {
 
@@ -275,7 +276,7 @@ Vec2 VortexFlow::pressureForce(double t) const {
 }
 
 void VortexFlow::updateBernoulliForce(double t, const BoundaryState& b, const std::vector<Vec2>& blobVelocity) {
-    if (motion_->angle(t) != 0.0 || motion_->angularVelocity(t) != 0.0) {
+    if (!parameters_.pressureForce || motion_->angle(t) != 0.0 || motion_->angularVelocity(t) != 0.0) {
         bernoulliSamples_ = 0;
         return;
     }
@@ -295,6 +296,7 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
         p += blobs_.circulation[k] * Vec2(blobs_.position[k].y(), -blobs_.position[k].x());
         angular += 0.5 * blobs_.circulation[k] * blobs_.position[k].squaredNorm();
     }
+    if (parameters_.excludeInteriorVorticity) p -= interiorImpulse(bodyContour(t), motion_->position(t), blobs_);
     // The bound sheet gamma = dphi/ds + (u_omega - U_b) . t, its dphi/ds part summed by parts,
     //   int dphi/ds (z, -x) ds = -int phi n ds  (Lamb's impulse: no difference across the edge singularity),
     //   int dphi/ds |x|^2 ds / 2 = -int phi (x . t) ds.

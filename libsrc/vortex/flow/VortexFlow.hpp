@@ -15,8 +15,11 @@
 // Force, unbounded fluid: from the impulse of all vorticity, wake blobs and bound sheet,
 //   P = rho sum Gamma (z, -x) - rho int phi n ds + (bound sheet of u_omega - U_b),  F = -dP/dt + rho A_body dU_b/dt
 // (the surface vorticity's part summed by parts into Lamb's -rho int phi n ds), differenced over each step (F at
-// the step's mid time). Under a free surface with the body condition at the mean position (the linear radiation
-// problem, no vorticity) the force is the pressure integral F = rho int (dphi/dt) n ds of the linearised
+// the step's mid time), less the part of the blobs' vorticity inside the body (a blob released just above a wall
+// has part of its core behind it, where the true flow is the body's rigid motion: counted, it made a cylinder's
+// added mass in attached Case 2 flow 1.82 rho pi R^2 instead of 1; left out, 1.22 and 1.11 at cores R/12.5 and
+// R/25, converging to 1 with the core). Under a free surface with the body condition at the mean position (the linear
+// radiation problem, no vorticity) the force is the pressure integral F = rho int (dphi/dt) n ds of the linearised
 // Bernoulli pressure p = -rho dphi/dt (hydrostatic buoyancy left out): dphi/dt is solved as the acceleration
 // potential, a second back-substitution with the same factorised matrix, with d(dphi/dt)/dn = a_b . n on the body
 // and dphi/dt = -g eta - nu Phi on the surface (the dynamic condition itself), zero normal derivative on the walls.
@@ -24,13 +27,13 @@
 // adds no differencing noise to the force. With a moving body under the free surface the impulse formula is kept,
 // phi being the tank's: its -rho d(int phi n ds)/dt is the potential part's pressure integral up to a term
 // quadratic in the surface velocities, and the blobs' impulse ignores their images in the surface and walls.
-// Beside it, in unbounded fluid for a body that does not turn, the force by pressure integration with the
-// vorticity (BernoulliPressure.hpp: the Bernoulli function from one more back-substitution, no time difference),
-// taken at the start of each Heun step with the blobs just released and their first-stage velocities (no extra
-// velocity sum), and averaged over the step's two ends to the impulse force's time. It is exact where the impulse
-// is (no vorticity; inviscid blobs off the wall) and right on attached flow where the impulse is not (a cylinder at
-// KC = 0.06 in Case 2: C_a 1.00 against 1.82), but over-predicts the plate's drag (blobs straddling its faces):
-// it is output and reported, not the force that validates.
+// Beside it, with parameters.pressureForce, in unbounded fluid for a body that does not turn: the force by
+// pressure integration with the vorticity (BernoulliPressure.hpp: the Bernoulli function from one more
+// back-substitution, no time difference), at the start of each Heun step with the blobs just released and their
+// first-stage velocities (no extra velocity sum), averaged over the step's two ends to the impulse force's time.
+// It is exact where the impulse is (no vorticity; inviscid blobs off the wall) and right on attached flow where
+// the impulse is not (a cylinder at KC = 0.06 in Case 2: C_a 1.00 against 1.82), but over-predicts the plate's drag
+// 2-3 fold (the wall layer's Lamb vector near the edges): a diagnostic, not the force that validates.
 // Moment (about the body's centre): the same from the angular impulse (1/2) rho int |x|^2 omega dA, the bound
 // sheet with the body's velocity U_b + Omega x r and the turning interior (vorticity 2 Omega), plus the rate of
 // the body's own angular momentum, less x_c x F; with the same approximation under a free surface.
@@ -56,6 +59,10 @@ struct VortexFlowParameters {
     double nu = 1e-6;
     double core = 0.01;           // nascent blob core sigma_0
     double releaseHeight = 0.01;  // height above the panel at which sheet blobs are released
+    bool pressureForce = false;   // also the force by pressure integration (unbounded fluid, no roll)
+    // the impulse leaves out the blobs' vorticity that lies behind the wall, inside the body (InteriorVorticity.hpp);
+    // false counts it, as builds before 2026-12-17 did
+    bool excludeInteriorVorticity = true;
 };
 
 struct BoundaryState {
@@ -119,9 +126,9 @@ public:
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs, const SurfaceState& surface) const;
     // The linear pressure force rho int (dphi/dt) n ds at time t (mean-position body under a free surface).
     Vec2 pressureForce(double t) const;
-    // In unbounded fluid, for a body that does not turn: the force by pressure integration with the vorticity
-    // (BernoulliPressure.hpp), at forceTime() (the mean of its values at the two ends of the last step), beside
-    // the impulse force; hasBernoulliForce() says whether there is one.
+    // With parameters().pressureForce, in unbounded fluid, for a body that does not turn: the force by pressure
+    // integration with the vorticity (BernoulliPressure.hpp), at forceTime() (the mean of its values at the two
+    // ends of the last step), beside the impulse force; hasBernoulliForce() says whether there is one.
     bool hasBernoulliForce() const { return bernoulliSamples_ >= 2; }
     Vec2 bernoulliForce() const { return bernoulliForce_; }
 

@@ -99,7 +99,7 @@ struct TemporaryFolder {
 };
 
 void checkRestartContinuesBitForBit(const std::string& freeSurface, double deltaT = 0.03125,
-                                    const std::string& diffusion = coreSpreading) {
+                                    const std::string& diffusion = coreSpreading, bool pressureForce = false) {
     TemporaryFolder tmp;
     const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT, diffusion),
         restarted(tmp.dir, "restarted", freeSurface, deltaT, diffusion);
@@ -126,6 +126,8 @@ void checkRestartContinuesBitForBit(const std::string& freeSurface, double delta
         CHECK(rows(surface / "0" / "surface.dat") + rows(surface / "0.5" / "surface.dat") ==
               rows(straight.dir / "postProcessing" / "freeSurface" / "0" / "surface.dat"));
     }
+    // with the pressure force every row has it (nan marks a row without)
+    if (pressureForce) CHECK(rows(forces / "0.5" / "force.dat").find("nan") == std::string::npos);
     const std::vector<double> writes = {0.25, 0.5, 0.75, 1.0};
     CHECK(restarted.seriesTimes("vortexElements.vtp.series") == writes);
 
@@ -226,4 +228,9 @@ TEST_CASE("a damaged restart folder stops the run, naming the file, before any o
         CHECK(readText(dir / "0.5" / "vortexElements.vtp") == state);
         CHECK(!fs::exists(dir / "postProcessing" / "forces" / "0.25"));
     }
+}
+
+TEST_CASE("a restart with the pressure-integration force continues bit for bit", "[vortex][restart][pressure]") {
+    // uniform/vortexFlow keeps the pressure force at the last step's start, which the next row is the mean with
+    checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading + "pressureForce bernoulliFunction;\n", true);
 }

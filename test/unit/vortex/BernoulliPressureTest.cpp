@@ -23,6 +23,7 @@ VortexFlow heavingFlow(BodyContour contour, const std::string& creation, double 
     p.core = core;
     p.releaseHeight = 0.5 * core;
     p.nu = 0.0;
+    p.pressureForce = true;
     auto motion = selectBodyMotion(op::Dictionary::fromString("type heave; submergence 0; amplitude " +
                                                               std::to_string(amplitude) + "; period " +
                                                               std::to_string(period) + "; rampPeriods 1;"));

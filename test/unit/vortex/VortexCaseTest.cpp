@@ -82,6 +82,34 @@ TEST_CASE("a misspelt key, an unknown model or a missing file stops the case", "
         CHECK(vc.flow->merging()->bodyDistance() == 1.0);
     }
     {
+        TemporaryCase c(goodSchemes + "pressureForce bernoulli;\n");
+        CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0),
+                          Catch::Contains("vortexSchemes:6") && Catch::Contains("bernoulliFunction"));
+    }
+    {
+        TemporaryCase c(goodSchemes + "interiorVorticity inclde;\n");
+        CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0), Catch::Contains("vortexSchemes:6") &&
+                                                                      Catch::Contains("exclude") &&
+                                                                      Catch::Contains("include"));
+        TemporaryCase d(goodSchemes + "interiorVorticity include;\n");
+        CHECK_FALSE(op::vortex::readVortexCase(d.dir, 0.0).flow->parameters().excludeInteriorVorticity);
+        CHECK(op::vortex::readVortexCase(d.dir, 0.0).summary.find("include") != std::string::npos);
+    }
+    {
+        TemporaryCase c(goodSchemes + "pressureForce bernoulliFunction;\n");  // read in unbounded fluid
+        CHECK(op::vortex::readVortexCase(c.dir, 0.0).flow->parameters().pressureForce);
+    }
+    {
+        std::string s = goodSchemes;
+        s.replace(s.find("freeSurface { type none; }"), 26,
+                  "freeSurface { type linear; g 9.81; length 20; depth 4; spacing 0.2; stretchStart 2; growth 1.1; "
+                  "farSpacing 0.5; wallSpacing 1; dampingLength 4; dampingStrength 3; bodyPosition moving; }");
+        TemporaryCase c(s + "pressureForce bernoulliFunction;\n");  // not under a free surface
+        CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0), Catch::Contains("vortexSchemes:6") &&
+                                                                      Catch::Contains("pressureForce") &&
+                                                                      Catch::Contains("unbounded fluid"));
+    }
+    {
         TemporaryCase c(goodSchemes);
         fs::remove(c.dir / "constant" / "fluidProperties");
         CHECK_THROWS_WITH(op::vortex::readVortexCase(c.dir, 0.0), Catch::Contains("fluidProperties: file not found"));
