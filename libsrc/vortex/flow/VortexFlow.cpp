@@ -296,7 +296,11 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
         p += blobs_.circulation[k] * Vec2(blobs_.position[k].y(), -blobs_.position[k].x());
         angular += 0.5 * blobs_.circulation[k] * blobs_.position[k].squaredNorm();
     }
-    if (parameters_.excludeInteriorVorticity) p -= interiorImpulse(bodyContour(t), motion_->position(t), blobs_);
+    if (parameters_.excludeInteriorVorticity) {
+        const InteriorImpulse inside = interiorImpulse(bodyContour(t), motion_->position(t), blobs_);
+        p -= inside.linear;
+        angular -= inside.angular;
+    }
     // The bound sheet gamma = dphi/ds + (u_omega - U_b) . t, its dphi/ds part summed by parts,
     //   int dphi/ds (z, -x) ds = -int phi n ds  (Lamb's impulse: no difference across the edge singularity),
     //   int dphi/ds |x|^2 ds / 2 = -int phi (x . t) ds.

@@ -38,26 +38,29 @@ InteriorMoments interiorMoments(const BodyContour& contour, const Vec2& bodyPosi
                 m.m0 += w * Gx * gz;
                 m.m1.x() += w * (-0.5 * sigma * sigma) * gx * gz;
                 m.m1.y() += w * Gx * s.y() * gz;
+                m.m2 += w * (0.5 * sigma * sigma * (Gx - s.x() * gx) + Gx * s.y() * s.y()) * gz;
             }
     }
     return m;
 }
 
-Vec2 interiorImpulse(const BodyContour& contour, const Vec2& bodyPosition, const VortexBlobs& blobs) {
+InteriorImpulse interiorImpulse(const BodyContour& contour, const Vec2& bodyPosition, const VortexBlobs& blobs) {
     // the body's bounding box: blobs farther than `reach` cores from it have nothing inside
     Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const Panel& p : contour.panels) {
         lo = lo.cwiseMin(bodyPosition + p.start);
         hi = hi.cwiseMax(bodyPosition + p.start);
     }
-    Vec2 sum = Vec2::Zero();
+    InteriorImpulse sum;
     for (std::size_t k = 0; k < blobs.size(); ++k) {
         const Vec2& x = blobs.position[k];
         const double margin = reach * blobs.core[k];
         if (x.x() < lo.x() - margin || x.x() > hi.x() + margin || x.y() < lo.y() - margin || x.y() > hi.y() + margin)
             continue;
         const InteriorMoments m = interiorMoments(contour, bodyPosition, x, blobs.core[k]);
-        sum += blobs.circulation[k] * (m.m0 * Vec2(x.y(), -x.x()) + Vec2(m.m1.y(), -m.m1.x()));
+        const double gamma = blobs.circulation[k];
+        sum.linear += gamma * (m.m0 * Vec2(x.y(), -x.x()) + Vec2(m.m1.y(), -m.m1.x()));
+        sum.angular += 0.5 * gamma * (m.m0 * x.squaredNorm() + 2.0 * x.dot(m.m1) + m.m2);
     }
     return sum;
 }

@@ -25,11 +25,18 @@ TEST_CASE("interior vorticity: a blob above a flat wall has the half-plane's fra
         CHECK(m.m1.y() ==
               Approx(-sigma / (2 * std::sqrt(std::numbers::pi)) * std::exp(-h * h / (sigma * sigma))).margin(1e-12));
         CHECK(std::abs(m.m1.x()) < 1e-12);
+        // second moment of the part behind the wall: along the wall sigma^2 / 2 per unit fraction, across it
+        // int_{-inf}^{-h} u^2 g(u) du = sigma^2 / 2 (erfc(h / sigma) / 2 + (h / sigma) exp(-h^2 / sigma^2) / sqrt(pi))
+        const double across =
+            0.5 * sigma * sigma *
+            (0.5 * std::erfc(h / sigma) + h / sigma * std::exp(-h * h / (sigma * sigma)) / std::sqrt(std::numbers::pi));
+        CHECK(m.m2 == Approx(0.5 * sigma * sigma * m.m0 + across).margin(1e-14));
     }
     // inside, deep: all of it, centred; far outside: none
     const InteriorMoments inside = interiorMoments(block, centre, Vec2(0.1, -1.0), sigma);
     CHECK(inside.m0 == Approx(1.0).margin(1e-12));
     CHECK(inside.m1.norm() < 1e-9 * sigma);
+    CHECK(inside.m2 == Approx(sigma * sigma).epsilon(1e-5));  // int zeta |s|^2 = sigma^2 for the whole blob
     CHECK(interiorMoments(block, centre, Vec2(0.0, 1.0), sigma).m0 == 0.0);
 }
 
@@ -69,7 +76,11 @@ TEST_CASE("interior vorticity: on a curved contour, equal to the area integral; 
     blobs.add(Vec2(0.0, 0.2), 0.3, 0.02);  // well inside: all of its impulse, 0.3 (0.2, -0)
     blobs.add(x, -0.1, sigma);             // partly inside
     blobs.add(Vec2(2.0, 0.0), 1.0, 0.05);  // far off: nothing
-    const Vec2 P = interiorImpulse(circle, Vec2::Zero(), blobs);
-    CHECK(P.x() == Approx(0.3 * 0.2 - 0.1 * (m.m0 * x.y() + m.m1.y())).epsilon(1e-12));
-    CHECK(std::abs(P.y()) < 1e-12);
+    const InteriorImpulse P = interiorImpulse(circle, Vec2::Zero(), blobs);
+    CHECK(P.linear.x() == Approx(0.3 * 0.2 - 0.1 * (m.m0 * x.y() + m.m1.y())).epsilon(1e-12));
+    CHECK(std::abs(P.linear.y()) < 1e-12);
+    // angular: the inside blob's (|x|^2 + sigma^2) / 2, the partial one's by its moments
+    CHECK(
+        P.angular ==
+        Approx(0.5 * 0.3 * (0.04 + 0.0004) - 0.05 * (m.m0 * x.squaredNorm() + 2.0 * x.dot(m.m1) + m.m2)).epsilon(1e-9));
 }
