@@ -54,7 +54,8 @@ TEST_CASE("interior vorticity: on a curved contour, equal to the area integral; 
             for (double v = -0.06; v < 0.06; v += h) {
                 const Vec2 y = x + Vec2(u + h / 2, v + h / 2);
                 bool in = true;
-                for (const Panel& p : circle.panels) in = in && (y - p.midpoint()).dot(p.normal()) < 0.0;
+                for (std::size_t j = 0; in && j < circle.panels.size(); ++j)
+                    in = (y - circle.panels[j].midpoint()).dot(circle.panels[j].normal()) < 0.0;
                 if (!in) continue;
                 const double zeta =
                     std::exp(-(y - x).squaredNorm() / (sigma * sigma)) / (std::numbers::pi * sigma * sigma);
