@@ -94,8 +94,8 @@ int run(int argc, char** argv) {
             const op::Vec2 Fp = flow.hasBernoulliForce() ? flow.bernoulliForce()
                                                          : op::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
             forces.row(t, F.x(), F.y(), x.x(), x.y(), U.x(), U.y(), a.x(), a.y(), flow.blobs().size(),
-                       flow.blobs().totalCirculation(), sumAbs, flow.sheetCirculation(),
-                       flow.lastCreation().kelvinCorrection, flow.moment(), flow.motion().angle(t), Fp.x(), Fp.y());
+                       flow.totalCirculation(), sumAbs, flow.sheetCirculation(), flow.lastCreation().kelvinCorrection,
+                       flow.moment(), flow.motion().angle(t), Fp.x(), Fp.y());
         }
         if (surfaceFile) {
             const op::vortex::FreeSurface& fs = *flow.freeSurface();

@@ -107,10 +107,6 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
     std::optional<VorticityGrid> grid;
     if (const Dictionary* g = schemes.subDictPtr("vorticityGrid")) grid = VorticityGrid::fromDictionary(*g);
 
-    if (motion->rotates() && creation->releases())
-        body.subDict("motion").failAt("type",
-                                      "roll is modelled without vorticity only: set vorticityCreation "
-                                      "{ type none; } in system/vortexSchemes, or heave or sway");
     fluid.checkUnused();
     body.checkUnused();
     schemes.checkUnused();

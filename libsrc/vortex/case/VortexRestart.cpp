@@ -95,6 +95,10 @@ std::string vortexFlowDictionary(const VortexFlow& flow, const std::string& time
     os << "released            " << exact(s.lastCreation.released) << ";\n";
     os << "kelvinCorrection    " << exact(s.lastCreation.kelvinCorrection) << ";\n";
     os << "cornerCirculation   " << exact(s.lastCreation.cornerCirculation) << ";\n";
+    os << "bodyVorticity       " << exact(s.lastCreation.bodyVorticity)
+       << ";   // 2 Omega A at the last release: the blobs' part in the water is minus it\n";
+    os << "interiorCirculation " << exact(s.lastCreation.interiorCirculation)
+       << ";   // the blobs' circulation behind the wall then\n";
     os << "diffusionSteps      " << s.diffusionSteps << ";   // particleStrengthExchange remeshes by this count\n";
     os << "surfaceSteps        " << s.surface.steps << ";   // the nonlinear free surface is smoothed by this count\n";
     return os.str();
@@ -143,6 +147,9 @@ VortexFlowState readVortexRestart(const Time& time, const VortexFlow& flow) {
     s.lastCreation.released = d.get<double>("released");
     s.lastCreation.kelvinCorrection = d.get<double>("kelvinCorrection");
     s.lastCreation.cornerCirculation = d.get<double>("cornerCirculation");
+    // absent from folders written before a turning body could shed (zero for any other)
+    s.lastCreation.bodyVorticity = d.getOrDefault<double>("bodyVorticity", 0.0);
+    s.lastCreation.interiorCirculation = d.getOrDefault<double>("interiorCirculation", 0.0);
     // absent from folders written before the count was kept, all by models that need no count
     s.diffusionSteps = d.getOrDefault<long>("diffusionSteps", 0, atLeast(0));
     s.surface.steps = d.getOrDefault<long>("surfaceSteps", 0, atLeast(0));

@@ -70,10 +70,12 @@ CreationReport FaceVortexSheet::create(const CreationContext& c, VortexBlobs& bl
         }
     }
 
-    // Kelvin: the new circulation must cancel what is already in the flow, exactly.
+    // Kelvin: with the new circulation the flow's total vorticity, the turning body's 2 Omega A counted, is zero
+    // exactly (the sheet's circulation is -(before + 2 Omega A) up to the discretisation's residual).
     double created = report.cornerCirculation;
     for (double s : strength) created += s;
-    const double residual = created + before;
+    const double residual = created + before + c.bodyVorticity;
+    report.bodyVorticity = c.bodyVorticity;
     report.kelvinCorrection = residual;
     for (int j = 0; j < n; ++j) {
         if (c.contour.roles[j] == PanelRole::end) continue;

@@ -25,18 +25,22 @@ struct CreationContext {
     double dt;
     double core;
     double releaseHeight;
+    // the body's own vorticity, 2 Omega A (a turning body): the blobs' total after the release is minus it
+    double bodyVorticity = 0.0;
 };
 
 struct CreationReport {
-    double released = 0.0;           // circulation put into new blobs this step
-    double kelvinCorrection = 0.0;   // circulation removed to keep the total zero (discretisation residual)
-    double cornerCirculation = 0.0;  // part of `released` shed at the corners
+    double released = 0.0;             // circulation put into new blobs this step
+    double kelvinCorrection = 0.0;     // circulation removed to keep the total zero (discretisation residual)
+    double cornerCirculation = 0.0;    // part of `released` shed at the corners
+    double bodyVorticity = 0.0;        // the context's 2 Omega A: the blobs' part in the water is minus it
+    double interiorCirculation = 0.0;  // a turning body: the blobs' circulation behind the wall after the release
 };
 
 class VorticityCreation {
 public:
     virtual ~VorticityCreation() = default;
-    // Appends the new blobs; the blobs' total circulation is zero afterwards if it was before.
+    // Appends the new blobs; the blobs' total circulation is -context.bodyVorticity afterwards (Kelvin).
     virtual CreationReport create(const CreationContext& context, VortexBlobs& blobs) const = 0;
     virtual bool releases() const = 0;
 };

@@ -9,6 +9,7 @@
 #include "vortex/flow/SurfaceSlip.hpp"
 #include "vortex/forces/BernoulliPressure.hpp"
 #include "vortex/forces/InteriorVorticity.hpp"
+#include "vortex/panels/CirculationSheet.hpp"
 
 namespace op::vortex {
 
@@ -22,10 +23,6 @@ VortexFlow::VortexFlow(BodyContour contour, std::unique_ptr<BodyMotion> motion,
       diffusion_(std::move(diffusion)),
       parameters_(parameters),
       time_(startTime) {
-    if (motion_->rotates() && creation_->releases())
-        throw InputError(
-            "a rolling body is modelled without vorticity only (vorticityCreation none): shedding from a turning "
-            "body needs a circulation about it in the potential, which the panel solution does not carry yet");
     // The section's area and polar moment about its centre by the panels' midpoint rule, as the bound sheet's
     // integrals are taken: A = (1/2) sum (r . n) ds, J_c = (1/4) sum |r|^2 (r . n) ds (divergence theorem), so
     // that a turning circle's sheet, interior and own angular momentum cancel exactly.
@@ -165,6 +162,11 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
         std::vector<Vec2> midpoints(panels.size()), uw;
         for (std::size_t j = 0; j < panels.size(); ++j) midpoints[j] = xb + panels[j].midpoint();
         summation_->velocities(blobs, midpoints, uw);
+        if (carriesCirculation()) {
+            b.circulation = -blobs.totalCirculation();
+            const std::vector<Vec2> sheet = circulationSheetAtPanels(contour, b.circulation);
+            for (int j = 0; j < nb; ++j) uw[j] += sheet[j];
+        }
         b.q.resize(nb);
         for (int j = 0; j < nb; ++j) b.q[j] = (Ubj[j] - uw[j]).dot(panels[j].normal());
         b.phi = solver_.potential(b.q);
@@ -188,6 +190,15 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
         summation_->velocities(blobs, targets, uw);
     else
         uw.assign(targets.size(), Vec2::Zero());
+    if (carriesCirculation()) {
+        b.circulation = -blobs.totalCirculation();
+        const std::vector<Vec2> offBody(targets.begin() + nb, targets.end());
+        std::vector<Vec2> sheetOff(offBody.size(), Vec2::Zero());
+        addCirculationSheetVelocity(contour, origin, b.circulation, offBody, sheetOff);
+        const std::vector<Vec2> sheet = circulationSheetAtPanels(contour, b.circulation);
+        for (int j = 0; j < nb; ++j) uw[j] += sheet[j];
+        for (std::size_t k = 0; k < sheetOff.size(); ++k) uw[nb + k] += sheetOff[k];
+    }
     // phi_omega along the surface (up to a constant, which shifts phi by a constant only): the integral of
     // u_omega . t, quadratic on each panel through its end points and midpoint.
     Eigen::VectorXd known(n);
@@ -242,6 +253,8 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
 void VortexFlow::velocities(const std::vector<Vec2>& points, double t, const BoundaryState& b,
                             std::vector<Vec2>& u) const {
     summation_->velocities(blobs_, points, u);
+    if (b.circulation != 0.0)
+        addCirculationSheetVelocity(bodyContour(t), motion_->position(t), b.circulation, points, u);
     if (freeSurface_) {
         b.tank->addVelocities(points, b.allPhi, b.allQ, u);
         return;
@@ -357,9 +370,11 @@ void VortexFlow::step(double dt) {
     haveImpulse_ = true;
 
     // 2. vorticity creation
-    const CreationContext context{bodyContour(t),   motion_->position(t),     boundary_.slip, dt,
-                                  parameters_.core, parameters_.releaseHeight};
+    const CreationContext context{bodyContour(t),   motion_->position(t),      boundary_.slip,  dt,
+                                  parameters_.core, parameters_.releaseHeight, bodyVorticity(t)};
+    const std::size_t firstNew = blobs_.size();
     lastCreation_ = creation_->create(context, blobs_);
+    if (carriesCirculation() && parameters_.excludeInteriorVorticity) balanceInteriorCirculation(t, firstNew);
     if (freeSurface_) {
         stepWithFreeSurface(t, dt);
         return;
@@ -390,6 +405,29 @@ void VortexFlow::step(double dt) {
         if (!std::isfinite(x.x()) || !std::isfinite(x.y()))
             throw FatalError("vortexPlate: a vortex element's position is not finite at time " + std::to_string(time_) +
                              "; reduce deltaT or enlarge the nascent core");
+}
+
+void VortexFlow::balanceInteriorCirculation(double t, std::size_t firstNew) {
+    // A turning body's wall layer has one sign all round, so its Gaussians' tails behind the wall (inside the
+    // body, InteriorVorticity.hpp) add up instead of cancelling, and the slip the release cancels is the flow's
+    // outside them. Kelvin's theorem is for the water's vorticity: counting the tails would take their
+    // circulation from every release and leave that much slip on the wall (a circle spun up felt about half its
+    // torque). The new blobs make up the difference, each by the same amount; the part of it that falls behind
+    // the wall is their own interior fraction, so one linear solve settles it.
+    const std::size_t n = blobs_.size();
+    if (n == firstNew) return;
+    const BodyContour& contour = bodyContour(t);
+    const Vec2 xb = motion_->position(t);
+    double outsideFraction = 0.0;
+    for (std::size_t k = firstNew; k < n; ++k)
+        outsideFraction += 1.0 - interiorMoments(contour, xb, blobs_.position[k], blobs_.core[k]).m0;
+    const double inside = interiorImpulse(contour, xb, blobs_).circulation;
+    const double excess = blobs_.totalCirculation() - inside + lastCreation_.bodyVorticity;
+    const double share = -excess / outsideFraction;
+    for (std::size_t k = firstNew; k < n; ++k) blobs_.circulation[k] += share;
+    lastCreation_.released += share * static_cast<double>(n - firstNew);
+    lastCreation_.kelvinCorrection -= share * static_cast<double>(n - firstNew);
+    lastCreation_.interiorCirculation = interiorImpulse(contour, xb, blobs_).circulation;
 }
 
 void VortexFlow::stepWithFreeSurface(double t, double dt) {

@@ -60,8 +60,8 @@ struct VortexFlowParameters {
     double core = 0.01;           // nascent blob core sigma_0
     double releaseHeight = 0.01;  // height above the panel at which sheet blobs are released
     bool pressureForce = false;   // also the force by pressure integration (unbounded fluid, no roll)
-    // the impulse leaves out the blobs' vorticity that lies behind the wall, inside the body (InteriorVorticity.hpp);
-    // false counts it, as builds before 2026-12-17 did
+    // the impulse leaves out the blobs' vorticity that lies behind the wall, inside the body (InteriorVorticity.hpp),
+    // and so does Kelvin's theorem for a turning body; false counts it, as builds before 2026-12-17 did
     bool excludeInteriorVorticity = true;
 };
 
@@ -73,6 +73,9 @@ struct BoundaryState {
     Eigen::VectorXd allPhi, allQ, dphidz, wOmega;
     Eigen::VectorXd surfaceNormalVelocity;  // nonlinear: the water's velocity out of the surface, panel means
     Vec2 panelOrigin = Vec2::Zero();
+    // the circulation about the body the potential carries (a body that turns and sheds: CirculationSheet.hpp),
+    // -(the blobs' sum); its velocity is in q, slip and blobTangential
+    double circulation = 0.0;
     std::shared_ptr<const MixedPotentialSolver> tank;  // the tank solve these were found with
 };
 
@@ -120,6 +123,11 @@ public:
     // Impulse of all vorticity at the start of the last step, and the bound sheet's circulation then.
     Vec2 impulse() const { return impulse_; }
     double sheetCirculation() const { return sheetCirculation_; }
+    // The flow's total vorticity after the last step, zero by Kelvin's theorem: the blobs' circulation, plus for
+    // a turning body its own 2 Omega A less the blobs' part behind its wall, both at the last release.
+    double totalCirculation() const {
+        return blobs_.totalCirculation() + lastCreation_.bodyVorticity - lastCreation_.interiorCirculation;
+    }
     // Velocity of the fluid at points (both parts), for output and tests.
     void velocities(const std::vector<Vec2>& points, double t, const BoundaryState& b, std::vector<Vec2>& u) const;
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs) const { return solveBoundary(t, blobs, surface_); }
@@ -173,6 +181,13 @@ private:
     mutable std::unique_ptr<BodyContour> posed_;  // the contour turned by posedAngle_ (roll)
     mutable double posedAngle_ = 0.0;
     double polarMoment_ = 0.0, rotationArea_ = 0.0;  // J_c = int |x - x_c|^2 dA and A of the section
+    // a body that turns and sheds: the potential carries a circulation about it (CirculationSheet.hpp)
+    bool carriesCirculation() const { return motion_->rotates() && creation_->releases(); }
+    // Kelvin for a turning body, for the blobs' vorticity in the water: the blobs from firstNew on make up their
+    // part behind the wall
+    void balanceInteriorCirculation(double t, std::size_t firstNew);
+    // the body's rigid turning as vorticity, 2 Omega A (the midpoint rule's A, as the sheet's integrals are taken)
+    double bodyVorticity(double t) const { return 2.0 * motion_->angularVelocity(t) * rotationArea_; }
     double moment_ = 0.0, angularImpulse_ = 0.0;
     Vec2 bernoulliForce_ = Vec2::Zero(), bernoulliAtStart_ = Vec2::Zero();
     int bernoulliSamples_ = 0;

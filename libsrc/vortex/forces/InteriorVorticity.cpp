@@ -59,6 +59,7 @@ InteriorImpulse interiorImpulse(const BodyContour& contour, const Vec2& bodyPosi
             continue;
         const InteriorMoments m = interiorMoments(contour, bodyPosition, x, blobs.core[k]);
         const double gamma = blobs.circulation[k];
+        sum.circulation += gamma * m.m0;
         sum.linear += gamma * (m.m0 * Vec2(x.y(), -x.x()) + Vec2(m.m1.y(), -m.m1.x()));
         sum.angular += 0.5 * gamma * (m.m0 * x.squaredNorm() + 2.0 * x.dot(m.m1) + m.m2);
     }

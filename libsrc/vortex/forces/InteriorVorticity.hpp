@@ -21,9 +21,10 @@ struct InteriorMoments {
 // The blob at x (world frame) against the contour placed at bodyPosition (not turned).
 InteriorMoments interiorMoments(const BodyContour& contour, const Vec2& bodyPosition, const Vec2& x, double sigma);
 
-// Per unit density, the impulse of the blobs' vorticity inside the body, sum Gamma (m0 (z, -x) + (m1_z, -m1_x)),
-// and its angular impulse about the origin, sum Gamma (m0 |x|^2 + 2 x . m1 + m2) / 2.
+// The blobs' circulation inside the body, and per unit density the impulse of that vorticity, sum Gamma (m0 (z, -x) +
+// (m1_z, -m1_x)), and its angular impulse about the origin, sum Gamma (m0 |x|^2 + 2 x . m1 + m2) / 2.
 struct InteriorImpulse {
+    double circulation = 0.0;  // sum Gamma m0
     Vec2 linear = Vec2::Zero();
     double angular = 0.0;
 };

@@ -271,7 +271,7 @@ TEST_CASE("a linear free surface steeper than breakingSlope stops the run with a
                                                               Catch::Contains("last written time folder"));
 }
 
-TEST_CASE("roll under the free surface: Case 1 radiates and keeps the volume; with vorticity it is refused",
+TEST_CASE("roll under the free surface: Case 1 radiates and keeps the volume, so does Case 3",
           "[vortex][freeSurface][case][roll]") {
     const std::string motion = "type roll; submergence 1; amplitude 10; period 1; rampPeriods 0.5;";
     {
@@ -288,8 +288,17 @@ TEST_CASE("roll under the free surface: Case 1 radiates and keeps the volume; wi
         CHECK(fs.steepest(vc.flow->surface()).slope > 1e-4);  // waves were made
     }
     {
+        // with shedding: the shed vortices under the surface, the volume still kept and Kelvin for the water's
+        // vorticity (the body's 2 Omega A counted) to round-off
         TemporaryCase c("faceSheetAndCorners", "    type linear;\n" + tankKeys, motion);
-        CHECK_THROWS_WITH(readVortexCase(c.dir, 0.0),
-                          Catch::Contains("motion/type") && Catch::Contains("vorticityCreation { type none; }"));
+        auto vc = readVortexCase(c.dir, 0.0);
+        const FreeSurface& fs = *vc.flow->freeSurface();
+        for (int i = 0; i < 60; ++i) vc.flow->step(0.02);
+        double sumAbs = 0.0;
+        for (double g : vc.flow->blobs().circulation) sumAbs += std::abs(g);
+        CHECK(vc.flow->blobs().size() > 0);
+        CHECK(std::abs(vc.flow->totalCirculation()) < 1e-12 * sumAbs);
+        CHECK(std::isfinite(vc.flow->moment()));
+        CHECK(std::abs(fs.volume(vc.flow->surface())) < 1e-6 * fs.tankVolume());
     }
 }

@@ -208,7 +208,40 @@ TEST_CASE("roll: the panel method's added moment of inertia tends to rho pi a^4 
     CHECK(previous < 0.02);
 }
 
-TEST_CASE("roll with vorticity creation is refused", "[vortex][flow][roll]") {
-    CHECK_THROWS_WITH(rollingFlow(FlatPlate(1.0, 0.02, 30, 2).contour(), "faceSheetAndCorners", 20.0, 2.0, 1.0),
-                      Catch::Contains("vorticityCreation none"));
+TEST_CASE(
+    "roll with shedding: Kelvin's theorem for the water's vorticity, the potential carrying the circulation "
+    "about the plate",
+    "[vortex][flow][roll]") {
+    // The body's rigid turning is vorticity 2 Omega A; Kelvin keeps the total zero, so the blobs' part in the water
+    // holds -2 Omega A and the flow about the body carries +(the blobs' sum) (CirculationSheet.hpp): a circle far
+    // out encloses no circulation. Without the circulation sheet it would enclose the blobs' sum.
+    VortexFlow flow = rollingFlow(FlatPlate(1.0, 0.02, 30, 2).contour(), "faceSheetAndCorners", 20.0, 2.0, 1.0);
+    double worstKelvin = 0.0, largestBody = 0.0, work = 0.0;
+    for (int s = 0; s < 150; ++s) {
+        flow.step(0.02);
+        double sumAbs = 0.0;
+        for (double g : flow.blobs().circulation) sumAbs += std::abs(g);
+        worstKelvin = std::max(worstKelvin, std::abs(flow.totalCirculation()) / sumAbs);
+        largestBody = std::max(largestBody, std::abs(flow.lastCreation().bodyVorticity));
+        // the work the plate does on the water over the second period, M the water's moment on the plate
+        if (flow.forceTime() > 1.0) work -= flow.moment() * flow.motion().angularVelocity(flow.forceTime()) * 0.02;
+    }
+    const BoundaryState b = flow.solveBoundary(flow.time(), flow.blobs());
+    const int n = 720;
+    const double radius = 3.0;
+    std::vector<Vec2> points(n), u;
+    for (int k = 0; k < n; ++k)
+        points[k] = Vec2(0.0, -1.0) + radius * Vec2(std::cos(2 * pi * k / n), std::sin(2 * pi * k / n));
+    flow.velocities(points, flow.time(), b, u);
+    double farCirculation = 0.0;
+    for (int k = 0; k < n; ++k)
+        farCirculation += u[k].dot(Vec2(-std::sin(2 * pi * k / n), std::cos(2 * pi * k / n))) * radius * 2 * pi / n;
+    std::printf(
+        "roll with shedding: |total| / sum|Gamma| <= %.1e, |2 Omega A| <= %.2e, blobs' sum %.3e, far "
+        "circulation %.1e, work on the water over a period %.3f J/m\n",
+        worstKelvin, largestBody, flow.blobs().totalCirculation(), farCirculation, work);
+    CHECK(worstKelvin < 1e-12);
+    CHECK(largestBody > 0.0);
+    CHECK(std::abs(farCirculation) < 1e-2 * std::abs(flow.blobs().totalCirculation()));
+    CHECK(work > 0.0);  // the shed vortices take energy from the plate: damping, not driving
 }
