@@ -42,7 +42,7 @@ int run(int argc, char** argv) {
     }
     const Eigen::Matrix2d addedMass = flow.potential().addedMass(flow.parameters().rho);
     std::cout << "Potential-flow added mass per unit span: a11 " << addedMass(0, 0) << " kg/m, a33 " << addedMass(1, 1)
-              << " kg/m\n";
+              << " kg/m, m66 " << flow.potential().addedMomentOfInertia(flow.parameters().rho) << " kg m\n";
     const auto& controls = time.controls();
     if (controls.adjustTimeStep)
         throw op::InputError(time.controlDictPath().string() +
