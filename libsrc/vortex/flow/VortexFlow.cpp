@@ -517,13 +517,16 @@ void VortexFlow::keepInWater() {
 void VortexFlow::pushOutOfBody(double t) {
     const Vec2 xb = motion_->position(t);
     const auto& panels = bodyContour(t).panels;
+    // A point on the contour counts as inside: a remeshing lattice point can fall exactly on a panel's end (a
+    // circle's vertex at a half period), where the panels' velocity is infinite.
+    const double onContour = 1e-6 * parameters_.releaseHeight;
     for (Vec2& x : blobs_.position) {
         // inside a convex contour: behind every panel; leave through the panel it is least deep behind
         double least = -std::numeric_limits<double>::infinity();
         int exit = -1;
         for (std::size_t j = 0; j < panels.size(); ++j) {
             const double depth = (x - xb - panels[j].midpoint()).dot(panels[j].normal());
-            if (depth >= 0.0) {
+            if (depth > onContour) {
                 exit = -1;
                 break;
             }

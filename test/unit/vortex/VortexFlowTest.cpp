@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "vortex/diffusion/CoreSpreading.hpp"
+#include "vortex/diffusion/ParticleStrengthExchange.hpp"
 #include "vortex/flow/VortexFlow.hpp"
 #include "vortex/panels/Circle.hpp"
 #include "vortex/panels/FlatPlate.hpp"
@@ -244,4 +245,35 @@ TEST_CASE(
     CHECK(largestBody > 0.0);
     CHECK(std::abs(farCirculation) < 1e-2 * std::abs(flow.blobs().totalCirculation()));
     CHECK(work > 0.0);  // the shed vortices take energy from the plate: damping, not driving
+}
+
+TEST_CASE("a remeshing lattice point on a panel's end is pushed out of the body, not given an infinite velocity",
+          "[vortex][flow]") {
+    // A circle of radius 0.5 m heaving about z = -1 m is back there at each half period (-1 + 1e-17 rounds to -1),
+    // where the lattice of spacing 1/30 m (remeshing, particle strength exchange) has points on its vertices
+    // (+-0.5, -1); on the contour, they were not inside it, and the panels' velocity there is infinite.
+    VortexFlowParameters p;
+    p.core = 0.04;
+    p.releaseHeight = 0.02;
+    p.nu = 4e-3;
+    ExchangeSettings e;
+    e.spacing = 0.04 / 1.2;
+    VortexFlow flow(
+        Circle(0.5, 64).contour(),
+        selectBodyMotion(
+            op::Dictionary::fromString("type heave; submergence 1; amplitude 0.1; period 2; rampPeriods 1;")),
+        std::make_unique<Treecode>(0.5, 10), selectVorticityCreation(op::Dictionary::fromString("type faceSheet;")),
+        std::make_unique<ParticleStrengthExchange>(e), p);
+    for (int s = 0; s < 25; ++s) flow.step(0.04);  // t = 1 s: a remesh with the circle at (0, -1)
+    const Vec2 centre = flow.motion().position(flow.time());
+    REQUIRE(centre == Vec2(0.0, -1.0));
+    double nearest = 1.0;  // the blobs' least height above the contour's panels (the largest depth in front)
+    for (const Vec2& x : flow.blobs().position) {
+        double height = -1.0;
+        for (const Panel& panel : flow.bodyContour(flow.time()).panels)
+            height = std::max(height, (x - centre - panel.midpoint()).dot(panel.normal()));
+        nearest = std::min(nearest, height);
+    }
+    CHECK(nearest > 1e-9);
+    CHECK_NOTHROW(flow.step(0.04));
 }
