@@ -305,6 +305,7 @@ void VortexFlow::updateBernoulliForce(double t, const BoundaryState& b, const st
 VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) const {
     Vec2 p = Vec2::Zero();
     double angular = 0.0;  // (1/2) int |x|^2 omega dA over the blobs, the bound sheet and the body's interior
+    double counted = blobs_.totalCirculation();  // the vorticity these integrals count, zero by Kelvin
     for (std::size_t k = 0; k < blobs_.size(); ++k) {
         p += blobs_.circulation[k] * Vec2(blobs_.position[k].y(), -blobs_.position[k].x());
         angular += 0.5 * blobs_.circulation[k] * blobs_.position[k].squaredNorm();
@@ -313,6 +314,7 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
         const InteriorImpulse inside = interiorImpulse(bodyContour(t), motion_->position(t), blobs_);
         p -= inside.linear;
         angular -= inside.angular;
+        counted -= inside.circulation;
     }
     // The bound sheet gamma = dphi/ds + (u_omega - U_b) . t, its dphi/ds part summed by parts,
     //   int dphi/ds (z, -x) ds = -int phi n ds  (Lamb's impulse: no difference across the edge singularity),
@@ -328,6 +330,7 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
         p -= b.phi[j] * ell * panels[j].normal();
         p += sheet * ell * Vec2(x.y(), -x.x());
         angular += -b.phi[j] * ell * x.dot(panels[j].tangent()) + 0.5 * sheet * ell * x.squaredNorm();
+        counted += sheet * ell;
     }
     // The body as fluid turning with it: vorticity 2 Omega inside (its impulse 2 Omega A (z_c, -x_c) and moment
     // Omega J_0, J_0 = J_c + A |x_c|^2), plus the body's own angular momentum A x_c x U + Omega J_c, whose rate the
@@ -336,6 +339,24 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
     if (Omega != 0.0) p += 2.0 * Omega * A * Vec2(xb.y(), -xb.x());
     angular +=
         Omega * (polarMoment_ + A * xb.squaredNorm()) + A * (xb.x() * Ub.y() - xb.y() * Ub.x()) + Omega * polarMoment_;
+    // A turning body's layer is of one sign, and the midpoint rule's sheet circulation misses the part of the
+    // blobs' tails behind the wall by a fraction of it: the integrals then count a net vorticity, and an impulse of
+    // nonzero total depends on the origin (a circle turning 1 m from it felt a force as large as its moment). The
+    // net is taken off the sheet, spread along the contour as the sheet is.
+    if (carriesCirculation()) {
+        const double net = counted + 2.0 * Omega * A;
+        double perimeter = 0.0, meanSquare = 0.0;
+        Vec2 mean = Vec2::Zero();
+        for (const Panel& panel : panels) {
+            const Vec2 x = xb + panel.midpoint();
+            perimeter += panel.length();
+            mean += panel.length() * x;
+            meanSquare += panel.length() * x.squaredNorm();
+        }
+        mean /= perimeter;
+        p -= net * Vec2(mean.y(), -mean.x());
+        angular -= 0.5 * net * meanSquare / perimeter;
+    }
     return {parameters_.rho * p, parameters_.rho * angular};
 }
 
