@@ -30,6 +30,7 @@ const std::string linearSurface =
     "farSpacing 0.4; wallSpacing 1; dampingLength 4; dampingStrength 3; gauges (-2 2); vortexClearance 0.3; }\n";
 const std::string noSurface = "freeSurface { type none; }\n";
 const std::string coreSpreading = "diffusion { type coreSpreading; }\n";
+const std::string heave = "motion { type heave; submergence 1; amplitude 0.3; period 2; rampPeriods 1; }";
 
 std::string readText(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -52,14 +53,15 @@ struct VortexPlateCase {
     double deltaT;
 
     VortexPlateCase(const fs::path& root, const std::string& name, const std::string& freeSurface,
-                    double deltaT = 0.03125, const std::string& diffusion = coreSpreading)
+                    double deltaT = 0.03125, const std::string& diffusion = coreSpreading,
+                    const std::string& motion = heave)
         : dir(root / name), deltaT(deltaT) {
         fs::create_directories(dir / "system");
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant" / "fluidProperties") << "rho 1000;\nnu 1e-6;\n";
         std::ofstream(dir / "constant" / "bodyProperties")
             << "body { type flatPlate; width 1; thickness 0.02; facePanels 10; endPanels 2; }\n"
-               "motion { type heave; submergence 1; amplitude 0.3; period 2; rampPeriods 1; }\n";
+            << motion << "\n";
         std::ofstream(dir / "system" / "vortexSchemes")
             << "summation { type treecode; }\nvorticityCreation { type faceSheetAndCorners; }\n"
             << diffusion << "nascentCore 0.05;\n"
@@ -99,10 +101,11 @@ struct TemporaryFolder {
 };
 
 void checkRestartContinuesBitForBit(const std::string& freeSurface, double deltaT = 0.03125,
-                                    const std::string& diffusion = coreSpreading, bool pressureForce = false) {
+                                    const std::string& diffusion = coreSpreading, bool pressureForce = false,
+                                    const std::string& motion = heave) {
     TemporaryFolder tmp;
-    const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT, diffusion),
-        restarted(tmp.dir, "restarted", freeSurface, deltaT, diffusion);
+    const VortexPlateCase straight(tmp.dir, "straight", freeSurface, deltaT, diffusion, motion),
+        restarted(tmp.dir, "restarted", freeSurface, deltaT, diffusion, motion);
     REQUIRE(straight.run(1) == 0);
     restarted.setControls("latestTime", 0.0, 0.5);
     REQUIRE(restarted.run(1) == 0);
@@ -233,4 +236,10 @@ TEST_CASE("a damaged restart folder stops the run, naming the file, before any o
 TEST_CASE("a restart with the pressure-integration force continues bit for bit", "[vortex][restart][pressure]") {
     // uniform/vortexFlow keeps the pressure force at the last step's start, which the next row is the mean with
     checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading + "pressureForce bernoulliFunction;\n", true);
+}
+
+TEST_CASE("a restart of a plate rolling with shedding continues bit for bit", "[vortex][restart][roll]") {
+    // the state holds the body's vorticity 2 Omega A and the blobs' part behind the wall at the last release
+    checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading, false,
+                                   "motion { type roll; submergence 1; amplitude 20; period 2; rampPeriods 1; }");
 }
