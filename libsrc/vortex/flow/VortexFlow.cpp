@@ -538,9 +538,10 @@ void VortexFlow::keepInWater() {
 void VortexFlow::pushOutOfBody(double t) {
     const Vec2 xb = motion_->position(t);
     const auto& panels = bodyContour(t).panels;
-    // A point on the contour counts as inside: a remeshing lattice point can fall exactly on a panel's end (a
-    // circle's vertex at a half period), where the panels' velocity is infinite.
-    const double onContour = 1e-6 * parameters_.releaseHeight;
+    // A point on the contour, to round-off, counts as inside: a remeshing lattice point can fall exactly on a
+    // panel's end (a circle's vertex at a half period), where the panels' velocity is infinite. (A margin of 1e-6
+    // of the release height already moved blobs in the KC sweep and changed its C_D by round-off's chaos.)
+    const double onContour = 1e-12 * parameters_.releaseHeight;
     for (Vec2& x : blobs_.position) {
         // inside a convex contour: behind every panel; leave through the panel it is least deep behind
         double least = -std::numeric_limits<double>::infinity();
