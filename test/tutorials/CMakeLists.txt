@@ -22,7 +22,7 @@ foreach(allrun IN LISTS tutorial_allruns)
 endforeach()
 
 # Variants of heavingPlate, each its own test: validation 4 of the vortex method, the C_D against Keulegan-
-# Carpenter's KC^(-1/3) law, KC = 2..20 (about 10 minutes on one core, beside the other tests); and the hard case,
+# Carpenter's KC^(-1/3) law, KC = 2..20 (about 12 minutes on one core, beside the other tests); and the hard case,
 # the plate close under the surface (h/a = 0.5): KC = 20 refused, KC = 1 stable or stopped with a message (seconds);
 # and case 3 rolling with shedding (about a minute).
 if(TARGET vortexPlate)
