@@ -439,6 +439,7 @@ void VortexFlow::balanceInteriorCirculation(double t, std::size_t firstNew) {
     if (n == firstNew) return;
     const BodyContour& contour = bodyContour(t);
     const Vec2 xb = motion_->position(t);
+    const double count = static_cast<double>(n - firstNew);
     double outsideFraction = 0.0;
     for (std::size_t k = firstNew; k < n; ++k)
         outsideFraction += 1.0 - interiorMoments(contour, xb, blobs_.position[k], blobs_.core[k]).m0;
@@ -446,9 +447,9 @@ void VortexFlow::balanceInteriorCirculation(double t, std::size_t firstNew) {
     const double excess = blobs_.totalCirculation() - inside + lastCreation_.bodyVorticity;
     const double share = -excess / outsideFraction;
     for (std::size_t k = firstNew; k < n; ++k) blobs_.circulation[k] += share;
-    lastCreation_.released += share * static_cast<double>(n - firstNew);
-    lastCreation_.kelvinCorrection -= share * static_cast<double>(n - firstNew);
-    lastCreation_.interiorCirculation = interiorImpulse(contour, xb, blobs_).circulation;
+    lastCreation_.released += share * count;
+    lastCreation_.kelvinCorrection -= share * count;
+    lastCreation_.interiorCirculation = inside + share * (count - outsideFraction);
 }
 
 void VortexFlow::stepWithFreeSurface(double t, double dt) {
