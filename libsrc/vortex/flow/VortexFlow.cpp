@@ -164,8 +164,7 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
         summation_->velocities(blobs, midpoints, uw);
         if (carriesCirculation()) {
             b.circulation = -blobs.totalCirculation();
-            const std::vector<Vec2> sheet = circulationSheetAtPanels(contour, b.circulation);
-            for (int j = 0; j < nb; ++j) uw[j] += sheet[j];
+            addCirculationSheet(contour, xb, b.circulation, midpoints, uw);
         }
         b.q.resize(nb);
         for (int j = 0; j < nb; ++j) b.q[j] = (Ubj[j] - uw[j]).dot(panels[j].normal());
@@ -192,12 +191,7 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
         uw.assign(targets.size(), Vec2::Zero());
     if (carriesCirculation()) {
         b.circulation = -blobs.totalCirculation();
-        const std::vector<Vec2> offBody(targets.begin() + nb, targets.end());
-        std::vector<Vec2> sheetOff(offBody.size(), Vec2::Zero());
-        addCirculationSheetVelocity(contour, origin, b.circulation, offBody, sheetOff);
-        const std::vector<Vec2> sheet = circulationSheetAtPanels(contour, b.circulation);
-        for (int j = 0; j < nb; ++j) uw[j] += sheet[j];
-        for (std::size_t k = 0; k < sheetOff.size(); ++k) uw[nb + k] += sheetOff[k];
+        addCirculationSheet(contour, origin, b.circulation, targets, uw);
     }
     // phi_omega along the surface (up to a constant, which shifts phi by a constant only): the integral of
     // u_omega . t, quadratic on each panel through its end points and midpoint.
@@ -248,6 +242,19 @@ BoundaryState VortexFlow::solveBoundary(double t, const VortexBlobs& blobs, cons
     }
     b.panelOrigin = origin;
     return b;
+}
+
+void VortexFlow::addCirculationSheet(const BodyContour& contour, const Vec2& origin, double circulation,
+                                     const std::vector<Vec2>& targets, std::vector<Vec2>& u) const {
+    // on the panels themselves the sheet's own jump is taken on the fluid side; the other targets by the panel sum
+    const std::size_t nb = contour.panels.size();
+    const std::vector<Vec2> sheet = circulationSheetAtPanels(contour, circulation);
+    for (std::size_t j = 0; j < nb; ++j) u[j] += sheet[j];
+    if (targets.size() == nb) return;
+    const std::vector<Vec2> offBody(targets.begin() + static_cast<long>(nb), targets.end());
+    std::vector<Vec2> sheetOff(offBody.size(), Vec2::Zero());
+    addCirculationSheetVelocity(contour, origin, circulation, offBody, sheetOff);
+    for (std::size_t k = 0; k < sheetOff.size(); ++k) u[nb + k] += sheetOff[k];
 }
 
 void VortexFlow::velocities(const std::vector<Vec2>& points, double t, const BoundaryState& b,
@@ -432,8 +439,9 @@ void VortexFlow::balanceInteriorCirculation(double t, std::size_t firstNew) {
     // A turning body's wall layer has one sign all round, so its Gaussians' tails behind the wall (inside the
     // body, InteriorVorticity.hpp) add up instead of cancelling, and the slip the release cancels is the flow's
     // outside them. Kelvin's theorem is for the water's vorticity: counting the tails would take their
-    // circulation from every release and leave that much slip on the wall (a circle spun up felt about half its
-    // torque). The new blobs make up the difference, each by the same amount; the part of it that falls behind
+    // circulation from every release and leave that much slip on the wall (a cylinder spun up: torque rms error
+    // 0.66 counting them, 0.38 not; RotatingCylinderSpinUpTest). The new blobs make up the difference, each by the
+    // same amount; the part of it that falls behind
     // the wall is their own interior fraction, so one linear solve settles it.
     const std::size_t n = blobs_.size();
     if (n == firstNew) return;

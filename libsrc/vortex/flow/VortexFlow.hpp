@@ -186,6 +186,9 @@ private:
     // Kelvin for a turning body, for the blobs' vorticity in the water: the blobs from firstNew on make up their
     // part behind the wall
     void balanceInteriorCirculation(double t, std::size_t firstNew);
+    // Adds the circulation sheet's velocity at targets whose first ones are the contour's panel midpoints.
+    void addCirculationSheet(const BodyContour& contour, const Vec2& origin, double circulation,
+                             const std::vector<Vec2>& targets, std::vector<Vec2>& u) const;
     // the body's rigid turning as vorticity, 2 Omega A (the midpoint rule's A, as the sheet's integrals are taken)
     double bodyVorticity(double t) const { return 2.0 * motion_->angularVelocity(t) * rotationArea_; }
     double moment_ = 0.0, angularImpulse_ = 0.0;
