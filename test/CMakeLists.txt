@@ -44,7 +44,7 @@ set_tests_properties("tools: the 2D added-mass boundary elements give the square
 
 # Physics validations written as Catch2 tests (test/unit/<module>/validation/*.cpp): seconds in Release but minutes
 # under the sanitizers, so they are labelled "validation" (./Alltest runs them, ./Alltest -fast and -sanitize not).
-foreach(module solid vortex)
+foreach(module fluid solid vortex)
   op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
 endforeach()
 

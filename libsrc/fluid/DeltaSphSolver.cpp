@@ -30,6 +30,14 @@ const char* diffusionName(DensityDiffusion d) {
     return "none";
 }
 
+template <int Dim>
+PeriodicBox<Dim> periodicBox(const FluidNumerics& num) {
+    PeriodicBox<Dim> box;
+    for (int d = 0; d < Dim; ++d)
+        if (num.periodic[d]) box.setPeriodic(d, num.domainMin[d], num.domainMax[d]);
+    return box;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -37,7 +45,7 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
                                     double startTime, WallMotion<Dim> motion, FloatingBodies<Dim> bodies)
     : scene_(std::move(scene)),
       numerics_(numerics),
-      cells_(scene_.parameters.supportRadius, PeriodicBox<Dim>{},
+      cells_(scene_.parameters.supportRadius, periodicBox<Dim>(numerics),
              numerics.skinFraction * scene_.parameters.supportRadius) {
     auto& ps = scene_.particles;
     if (ps.count(ParticleKind::fluid) == 0) throw InputError("the case has no fluid particles (kind fluid)");
@@ -130,13 +138,20 @@ void DeltaSphSolver<Dim>::evaluateWith() {
     const FluidParameters& par = scene_.parameters;
     if (f_.wallEnd > f_.wallBegin) wallBoundaryAdami<Dim, Kernel>(f_, cells_, par, scene_.gravity);
     if (par.diffusion == DensityDiffusion::antuono) renormalisedDensityGradient<Dim, Kernel>(f_, cells_, par, gradRho_);
-    const bool viscous = par.alpha > 0;
+    const ViscosityModel viscosity = ViscousCoefficients(par).model;
     auto run = [&](auto diffusionTag) {
         constexpr DensityDiffusion D = decltype(diffusionTag)::value;
-        if (viscous)
-            fluidRates<Dim, Kernel, D, true>(f_, cells_, par, scene_.gravity, gradRho_);
-        else
-            fluidRates<Dim, Kernel, D, false>(f_, cells_, par, scene_.gravity, gradRho_);
+        switch (viscosity) {
+            case ViscosityModel::none:
+                fluidRates<Dim, Kernel, D, ViscosityModel::none>(f_, cells_, par, scene_.gravity, gradRho_);
+                break;
+            case ViscosityModel::artificial:
+                fluidRates<Dim, Kernel, D, ViscosityModel::artificial>(f_, cells_, par, scene_.gravity, gradRho_);
+                break;
+            case ViscosityModel::laminar:
+                fluidRates<Dim, Kernel, D, ViscosityModel::laminar>(f_, cells_, par, scene_.gravity, gradRho_);
+                break;
+        }
     };
     switch (par.diffusion) {
         case DensityDiffusion::none:
@@ -184,10 +199,12 @@ double DeltaSphSolver<Dim>::stableDeltaT(double maxCo) const {
     const StepStatistics s = statistics(0);
     double dt = maxCo * par.h / (par.c0 + s.umax);
     if (s.amax > 0) dt = std::min(dt, maxCo * std::sqrt(par.h / s.amax));
-    if (par.alpha > 0) {
-        const double nu = par.alpha * par.h * par.c0 / (2.0 * (Dim + 2));
-        dt = std::min(dt, 0.125 * par.h * par.h / nu);
-    }
+    // The viscous limit dt < 0.125 h^2 / nu (Morris et al. 1997); the artificial viscosity's equivalent nu is
+    // alpha h c0 / (2 (Dim + 2)) (Monaghan 2005).
+    const double nu = par.viscosity == ViscosityModel::laminar      ? par.nu
+                      : par.viscosity == ViscosityModel::artificial ? par.alpha * par.h * par.c0 / (2.0 * (Dim + 2))
+                                                                    : 0.0;
+    if (nu > 0) dt = std::min(dt, 0.125 * par.h * par.h / nu);
     return dt;
 }
 
@@ -384,6 +401,11 @@ void DeltaSphSolver<Dim>::sortCarrying() {
     const std::size_t n = f_.fluidEnd;
     for (int d = 0; d < Dim; ++d) {
         if (withPosition) std::copy_n(x1.comp[d].begin(), n, x0_[d].begin());
+        // The sort wrapped the positions into the periodic box: the start-of-step copy follows by whole periods.
+        if (withPosition && numerics_.periodic[d]) {
+            const double L = numerics_.domainMax[d] - numerics_.domainMin[d];
+            for (std::size_t i = 0; i < n; ++i) x0_[d][i] -= L * std::round((x0_[d][i] - f_.x[d][i]) / L);
+        }
         std::copy_n(u1.comp[d].begin(), n, u0_[d].begin());
     }
     std::copy_n(ps.field("stepStartDensity").comp[0].begin(), n, rho0_.begin());
@@ -402,7 +424,8 @@ void DeltaSphSolver<Dim>::checkState(double time) const {
     for (std::ptrdiff_t i = b; i < e; ++i) {
         bool ok = std::isfinite(f_.rho[i]) && std::abs(f_.rho[i] / par.rho0 - 1) < 0.5;
         for (int d = 0; d < Dim; ++d)
-            ok = ok && std::isfinite(f_.u[d][i]) && f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d];
+            ok = ok && std::isfinite(f_.u[d][i]) &&
+                 (numerics_.periodic[d] || (f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d]));
         if (!ok) bad = std::min(bad, i);
     }
     if (bad == std::numeric_limits<std::ptrdiff_t>::max()) return;
@@ -416,7 +439,8 @@ void DeltaSphSolver<Dim>::checkState(double time) const {
     for (int d = 0; d < Dim; ++d) os << (d ? " " : "") << f_.u[d][i];
     os << ")";
     bool outside = false;
-    for (int d = 0; d < Dim; ++d) outside = outside || !(f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d]);
+    for (int d = 0; d < Dim; ++d)
+        outside = outside || (!numerics_.periodic[d] && !(f_.x[d][i] >= domainMin_[d] && f_.x[d][i] <= domainMax_[d]));
     if (outside)
         os << "; it left the domain (through a wall or too fast)";
     else if (!std::isfinite(f_.rho[i]))
@@ -454,7 +478,8 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
         os << " wallBoundary(adami, " << (par.slip == WallSlip::noSlip ? "noSlip" : "freeSlip") << ")";
     if (par.diffusion == DensityDiffusion::antuono) os << " densityGradient(renormalised)";
     os << " rates(continuity, momentum";
-    if (par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;
+    if (par.viscosity == ViscosityModel::artificial && par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;
+    if (par.viscosity == ViscosityModel::laminar && par.nu > 0) os << ", laminarViscosity nu " << par.nu;
     if (par.diffusion != DensityDiffusion::none)
         os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
     os << ")\n";
@@ -465,7 +490,10 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
            << ", free-surface detection by the renormalisation matrix)\n";
     os << "Integrator: " << numerics_.integrator;
     if (numerics_.integrator == "verlet") os << " (Euler step every " << numerics_.eulerEvery << ")";
-    os << "; neighbour search: cell list, skin " << cells_.skin() << "\n";
+    os << "; neighbour search: cell list, skin " << cells_.skin();
+    for (int d = 0; d < Dim; ++d)
+        if (numerics_.periodic[d]) os << ", periodic " << "xyz"[d];
+    os << "\n";
     os << "Fields:";
     for (const auto& fld : ps.fields()) os << " " << fld.name;
     os << "\n";

@@ -1,8 +1,13 @@
 #pragma once
 // The delta-SPH rates of the seed study (SPHysics extended to delta-SPH), for every fluid particle i:
 //   D rho_i/Dt = - rho_i sum_j (u_j - u_i) . grad_i W_ij V_j  +  delta h c0 D_i
-//   D u_i/Dt   = - 1/rho_i sum_j (p_i + p_j) grad_i W_ij V_j  +  g  +  alpha h c0 rho0 / rho_i sum_j pi_ij grad_i W_ij
-//   V_j pi_ij = (u_j - u_i) . r_ji / (|r_ji|^2 + eta^2),   eta = 0.1 h
+//   D u_i/Dt   = - 1/rho_i sum_j (p_i + p_j) grad_i W_ij V_j  +  g  +  viscous_i
+// with the viscous term chosen at compile time:
+//   artificial  alpha h c0 rho0 / rho_i sum_j pi_ij grad_i W_ij,   V_j pi_ij = (u_j - u_i) . r_ji / (|r_ji|^2 + eta^2)
+//   laminar     nu sum_j (1 + rho_j / rho_i) V_j (r_ij . grad_i W_ij) / (|r_ij|^2 + eta^2) (u_i - u_j)
+//               (Morris, Fox & Zhu 1997, mu = rho nu: the exact Laplacian of a linear shear flow, so plane
+//               Couette and Poiseuille flows converge to the Navier-Stokes solution)
+//   eta = 0.1 h. The wall pairs' terms are WallPairAcceleration's.
 // with V_j = m_j / rho_j for fluid and the wall particle's volume for walls (Adami's dummy particles; the wall
 // velocity is the prescribed one in the continuity sum and the no-slip mirror in the viscous sum). The diffusion D_i
 // runs over fluid pairs only and is chosen at compile time, so delta = 0 or alpha = 0 costs nothing:
@@ -15,18 +20,19 @@
 #include <vector>
 
 #include "fluid/FluidFields.hpp"
+#include "fluid/WallPairAcceleration.hpp"
 #include "particles/neighbours/CellList.hpp"
 
 namespace op {
 
-template <int Dim, class Kernel, DensityDiffusion Diffusion, bool Viscous>
+template <int Dim, class Kernel, DensityDiffusion Diffusion, ViscosityModel Viscosity>
 void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidParameters& par, const Vec<Dim>& gravity,
                 const std::array<std::vector<double>, Dim>& gradRho) {
     const double h = par.h, eta2 = 0.01 * h * h;
     const double rc2 = cells.searchRadius() * cells.searchRadius();
-    const double viscCoeff = par.alpha * h * par.c0 * par.rho0;
+    const ViscousCoefficients vc(par);
+    const double viscCoeff = Viscosity == ViscosityModel::laminar ? vc.nu : vc.artificial;
     const double diffCoeff = 2 * par.delta * h * par.c0;
-    const bool noSlip = par.slip == WallSlip::noSlip;
     // rho^H_ji = rho0 g . r_ji / c0^2 (Fourtakas): the first-order form is exact for the linear equation of state
     // and within (g dx / c0^2)^2 ~ 1e-10 of Tait's, without a pow per pair.
     const double hydrostaticFactor = -par.rho0 / (par.c0 * par.c0);
@@ -64,7 +70,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                 const double* __restrict pj = p;
                 const double* __restrict rhoj = rho;
                 const double* __restrict Vj = Vc;
-                const double pI = pi, rhoI = rhoi, cut2 = rc2, hh = h, softening = eta2, rhoH = hydrostaticFactor;
+                const double pI = pi, rhoI = rhoi, invRhoI = 1.0 / rhoi, cut2 = rc2, hh = h, softening = eta2, rhoH = hydrostaticFactor;
                 double gl[Dim];
                 for (int d = 0; d < Dim; ++d) gl[d] = g[d];
                 double sDiv = 0, sDiff = 0, sP0 = 0, sP1 = 0, sP2 = 0, sV0 = 0, sV1 = 0, sV2 = 0;
@@ -81,10 +87,17 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                     const double FV = F * Vj[j];
                     sDiv += uDotR * FV;  // (u_j - u_i) . grad_i W V_j
                     const double pressure = (pI + pj[j]) * FV;
-                    const double viscous = Viscous ? -uDotR / (r2 + softening) * FV : 0.0;
                     sP0 += pressure * rij[0], sP1 += pressure * rij[1];
-                    sV0 += viscous * rij[0], sV1 += viscous * rij[1];
-                    if constexpr (Dim == 3) sP2 += pressure * rij[2], sV2 += viscous * rij[2];
+                    if constexpr (Dim == 3) sP2 += pressure * rij[2];
+                    if constexpr (Viscosity == ViscosityModel::artificial) {
+                        const double viscous = -uDotR / (r2 + softening) * FV;
+                        sV0 += viscous * rij[0], sV1 += viscous * rij[1];
+                        if constexpr (Dim == 3) sV2 += viscous * rij[2];
+                    } else if constexpr (Viscosity == ViscosityModel::laminar) {
+                        const double c = FV * (1.0 + rhoj[j] * invRhoI) * r2 / (r2 + softening);
+                        sV0 += c * (us[0] - uj[0][j]), sV1 += c * (us[1] - uj[1][j]);
+                        if constexpr (Dim == 3) sV2 += c * (us[2] - uj[2][j]);
+                    }
                     if constexpr (Diffusion != DensityDiffusion::none) {
                         double psi = rhoj[j] - rhoI;
                         if constexpr (Diffusion == DensityDiffusion::antuono) {
@@ -105,24 +118,18 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                 if constexpr (Dim == 3) pressureTerm[2] += sP2, viscousTerm[2] += sV2;
             });
         // Wall neighbours: dummy particles with the extrapolated pressure.
+        Vec<Dim> wallTerm = Vec<Dim>::Zero();
         cells.forEachNeighbour(i, ParticleKind::wall, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
             const double F = Kernel::gradFactor(std::sqrt(r2), h);
-            const double Vj = f.Vc[j];
-            Vec<Dim> uji;
-            for (int d = 0; d < Dim; ++d) uji[d] = f.u[d][j] - ui[d];
-            divTerm += uji.dot(rij) * F * Vj;
-            pressureTerm += ((pi + f.p[j]) * F * Vj) * rij;
-            if constexpr (Viscous) {
-                if (noSlip) {
-                    double uDotR = 0;
-                    for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][j] - ui[d]) * rij[d];
-                    viscousTerm += (-uDotR / (r2 + eta2) * F * Vj) * rij;
-                }
-            }
+            double uDotR = 0;
+            for (int d = 0; d < Dim; ++d) uDotR += (f.u[d][j] - ui[d]) * rij[d];
+            divTerm += uDotR * F * f.Vc[j];
+            wallTerm += wallPairAcceleration(f, vc, i, j, rij, r2, F);
         });
 
         f.drho[i] = -rhoi * divTerm + diffCoeff * diffusion;
-        const Vec<Dim> acc = gravity - pressureTerm / rhoi + (viscCoeff / rhoi) * viscousTerm;
+        const double viscFactor = Viscosity == ViscosityModel::laminar ? viscCoeff : viscCoeff / rhoi;
+        const Vec<Dim> acc = gravity - pressureTerm / rhoi + viscFactor * viscousTerm + wallTerm;
         for (int d = 0; d < Dim; ++d) f.a[d][i] = acc[d];
     }
 }

@@ -19,6 +19,9 @@ namespace op {
 
 enum class DensityDiffusion { none, molteniColagrossi, antuono, fourtakas };
 enum class WallSlip { noSlip, freeSlip };
+// artificial: Monaghan's alpha h c0 pi_ij (a numerical viscosity, the seed's); laminar: the physical viscous term of
+// Morris, Fox & Zhu (1997) with a kinematic viscosity nu, the walls' no-slip velocity in it.
+enum class ViscosityModel { none, artificial, laminar };
 
 struct FluidParameters {
     double rho0 = 1000;        // reference density [kg/m^3]
@@ -27,7 +30,9 @@ struct FluidParameters {
     double h = 0;              // smoothing length [m]
     double supportRadius = 0;  // kernel support [m]
     std::string kernel;        // kernel name (renormalisedGaussian, wendlandC2, cubicSpline)
+    ViscosityModel viscosity = ViscosityModel::artificial;
     double alpha = 0;          // artificial viscosity (alpha h c0 rho0 pi_ij)
+    double nu = 0;             // laminar kinematic viscosity [m^2/s]
     double delta = 0;          // density diffusion (delta h c0 D_i)
     DensityDiffusion diffusion = DensityDiffusion::antuono;
     WallSlip slip = WallSlip::noSlip;

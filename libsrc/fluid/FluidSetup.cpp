@@ -1,6 +1,8 @@
 #include "fluid/FluidSetup.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "particles/kernels/KernelSelection.hpp"
 
@@ -81,6 +83,21 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
         else
             lo = domain->get<Vec3>("min"), hi = domain->get<Vec3>("max");
         for (int d = 0; d < Dim; ++d) num.domainMin[d] = lo[d], num.domainMax[d] = hi[d];
+        for (int d = 0; d < Dim; ++d)
+            if (!(hi[d] > lo[d])) domain->failAt("max", "the domain's max must exceed its min on every axis");
+        // periodic (x [y [z]]): the axes on which a particle leaving through max comes back at min.
+        const std::vector<std::string> axisNames{"x", "y", "z"};
+        for (const std::string& axis : domain->getOrDefault<std::vector<std::string>>("periodic", {})) {
+            const auto it = std::find(axisNames.begin(), axisNames.begin() + Dim, axis);
+            if (it == axisNames.begin() + Dim) {
+                const std::vector<std::string> valid(axisNames.begin(), axisNames.begin() + Dim);
+                const std::string near = nearestMatch(axis, valid);
+                domain->failAt("periodic", "'" + axis + "' is not an axis of this " + std::to_string(Dim) +
+                                               "D case (valid: x y" + (Dim == 3 ? " z" : "") + ")" +
+                                               (near.empty() ? "" : "; did you mean '" + near + "'?"));
+            }
+            num.periodic[static_cast<std::size_t>(it - axisNames.begin())] = true;
+        }
     }
 
     // Numerical schemes.
@@ -102,9 +119,18 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     if (p.delta == 0) p.diffusion = DensityDiffusion::none;  // delta = 0 skips the pass and its gradient pre-pass
 
     const Dictionary& visc = sc.subDict("viscosity");
-    const std::string vt = visc.getChoice("type", {"none", "artificial"});
-    p.alpha = vt == "none" ? 0.0 : visc.get<double>("alpha", atLeast(0));
-    if (vt == "none") visc.markUsed("alpha");
+    const std::string vt = visc.getChoice("type", {"none", "artificial", "laminar"});
+    p.viscosity = vt == "none"         ? ViscosityModel::none
+                  : vt == "artificial" ? ViscosityModel::artificial
+                                       : ViscosityModel::laminar;
+    p.alpha = vt == "artificial" ? visc.get<double>("alpha", atLeast(0)) : 0.0;
+    if (vt == "laminar") {
+        // Kinematic viscosity [m^2/s], as OpenFOAM's transportProperties nu (water at 20 C: 1e-6).
+        p.nu = visc.getDimensioned("nu", dimKinematicViscosity);
+        if (!(p.nu >= 0) || !std::isfinite(p.nu)) visc.failAt("nu", "the kinematic viscosity must be >= 0 [m^2/s]");
+    }
+    if (vt != "artificial") visc.markUsed("alpha");
+    if (vt != "laminar") visc.markUsed("nu");
 
     const Dictionary& bc = sc.subDict("boundary");
     bc.getChoice("type", {"adami"});

@@ -1,20 +1,22 @@
 #pragma once
 // Reads a deltaSphFluid case's physics and numerics into a FluidScene:
 //
-// constant/g                 value (0 -9.81);                         (dimensions [0 1 -2 0 0 0 0] optional)
+// constant/g                 value (0 -9.81);                    (dimensions [0 1 -2 0 0 0 0] optional)
 // constant/fluidProperties   rho0 1000;
-//                            c0 20;                  or  soundSpeed { factor 10; referenceHeight 0.6; }  c0 = factor
-//                            sqrt(|g| H) equationOfState { type linear; }         linear | tait (gamma 7),
-//                            backgroundPressure 0 initialisation  { type hydrostatic; freeSurfaceLevel 0.6; }   none |
-//                            hydrostatic domain { min (..); max (..); }           optional: particles leaving it stop
-//                            the run
+//                            c0 20;  or  soundSpeed { factor 10; referenceHeight 0.6; }   c0 = factor sqrt(|g| H)
+//                            equationOfState { type linear; }     linear | tait (gamma 7), backgroundPressure 0
+//                            initialisation  { type hydrostatic; freeSurfaceLevel 0.6; }   none | hydrostatic
+//                            domain { min (..); max (..); periodic (x); }   optional: particles leaving it stop the
+//                                run; periodic lists the axes (x y z) on which they come back at min instead
 // system/sphSchemes          kernel           { type renormalisedGaussian; hdx 1.33; }
-//                            densityDiffusion { type antuono; delta 0.1; }   none | molteniColagrossi | antuono |
-//                            fourtakas viscosity        { type artificial; alpha 0.02; }   none | artificial boundary
-//                            { type adami; slip noSlip; }       noSlip | freeSlip timeIntegration  { type symplectic; }
-//                            symplectic | verlet (eulerEvery 40;) | forwardEuler neighbourSearch  { skin 0.1; }    skin
-//                            as a fraction of the support radius shifting         { type none; }   none | deltaPlus (R
-//                            0.2; n 4; maxShift 0.1;)
+//                            densityDiffusion { type antuono; delta 0.1; }
+//                                none | molteniColagrossi | antuono | fourtakas
+//                            viscosity        { type artificial; alpha 0.02; }
+//                                none | artificial (alpha) | laminar (nu [m^2/s], Morris et al. 1997)
+//                            boundary         { type adami; slip noSlip; }   noSlip | freeSlip
+//                            timeIntegration  { type symplectic; }   symplectic | verlet (eulerEvery 40;) | forwardEuler
+//                            neighbourSearch  { skin 0.1; }   skin as a fraction of the support radius
+//                            shifting         { type none; }   none | deltaPlus (R 0.2; n 4; maxShift 0.1;)
 #include <array>
 #include <filesystem>
 #include <string>
@@ -33,6 +35,7 @@ struct FluidNumerics {
     double freeSurfaceLevel = 0;  // NaN-free: 0 means "the top of the fluid"
     bool hasDomain = false;
     std::array<double, 3> domainMin{}, domainMax{};
+    std::array<bool, 3> periodic{};  // axes of the domain that wrap round
     ShiftingSettings shifting;
 };
 

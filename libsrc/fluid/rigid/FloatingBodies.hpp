@@ -39,6 +39,7 @@
 
 #include "fluid/FluidFields.hpp"
 #include "fluid/FluidScene.hpp"
+#include "fluid/WallPairAcceleration.hpp"
 #include "fluid/WallMotion.hpp"
 #include "fluid/rigid/BodyContact.hpp"
 #include "fluid/rigid/CatenaryLine.hpp"
@@ -134,8 +135,8 @@ template <class Kernel>
 void FloatingBodies<Dim>::computeForces(const FluidFields<Dim>& f, const ParticleSet<Dim>& ps,
                                         const CellList<Dim>& cells, const FluidParameters& par) {
     if (bodies_.empty()) return;
-    const double h = par.h, eta2 = 0.01 * h * h, viscCoeff = par.alpha * h * par.c0 * par.rho0;
-    const bool viscous = par.alpha > 0 && par.slip == WallSlip::noSlip;
+    const double h = par.h;
+    const ViscousCoefficients vc(par);
     const IntField& region = ps.intField("region");
     particleForce_.assign(Dim * f.wallEnd, 0.0);
     contactParticleForce_.assign(Dim * f.wallEnd, 0.0);
@@ -147,15 +148,8 @@ void FloatingBodies<Dim>::computeForces(const FluidFields<Dim>& f, const Particl
         Vec<Dim> Fk = Vec<Dim>::Zero();
         // The acceleration fluid particle i receives from k (FluidRates' wall term), with r_ik = -r_ki.
         cells.forEachNeighbour(k, ParticleKind::fluid, [&](std::size_t i, const Vec<Dim>& rki, double r2) {
-            const double F = Kernel::gradFactor(std::sqrt(r2), h) * f.Vc[k];
             const Vec<Dim> rik = -rki;
-            Vec<Dim> accI = (-(f.p[i] + f.p[k]) / f.rho[i] * F) * rik;
-            if (viscous) {
-                double uDotR = 0;
-                for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][k] - f.u[d][i]) * rik[d];
-                accI += (viscCoeff / f.rho[i] * (-uDotR / (r2 + eta2)) * F) * rik;
-            }
-            Fk -= f.m[i] * accI;
+            Fk -= f.m[i] * wallPairAcceleration(f, vc, i, k, rik, r2, Kernel::gradFactor(std::sqrt(r2), h));
         });
         for (int d = 0; d < Dim; ++d) particleForce_[Dim * k + d] = Fk[d];
         // Contact with the wall particles of everything else (not this body's own).
