@@ -47,6 +47,11 @@ set_tests_properties("tools: the 2D added-mass boundary elements give the square
 foreach(module fluid solid vortex)
   op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
 endforeach()
+# The fluid validations run one thread each: under ctest -j 2 two of them with two OpenMP threads apiece spin
+# against each other and take three times as long.
+if(TARGET validation_fluid)
+  set_property(TARGET validation_fluid PROPERTY CROSSCOMPILING_EMULATOR ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1)
+endif()
 
 # Solver tests: Catch2 cases that run a solver's binary (its path in OP_<SOLVER>) on small cases in a temporary
 # folder, e.g. a restart against the straight run; a second or two each in Release, so labelled "fast".

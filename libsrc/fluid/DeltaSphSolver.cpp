@@ -475,7 +475,10 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
        << "), support " << par.supportRadius << "\n";
     os << "Passes:";
     if (f_.wallEnd > f_.wallBegin)
-        os << " wallBoundary(adami, " << (par.slip == WallSlip::noSlip ? "noSlip" : "freeSlip") << ")";
+        os << " wallBoundary(adami, " << (par.slip == WallSlip::noSlip ? "noSlip" : "freeSlip");
+    if (f_.wallEnd > f_.wallBegin && par.repulsionRange > 0)
+        os << ", repulsion within " << par.repulsionRange / par.dx << " dx, D " << par.repulsionStrength << " m^2/s^2";
+    if (f_.wallEnd > f_.wallBegin) os << ")";
     if (par.diffusion == DensityDiffusion::antuono) os << " densityGradient(renormalised)";
     os << " rates(continuity, momentum";
     if (par.viscosity == ViscosityModel::artificial && par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;

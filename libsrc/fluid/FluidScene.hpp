@@ -36,6 +36,8 @@ struct FluidParameters {
     double delta = 0;          // density diffusion (delta h c0 D_i)
     DensityDiffusion diffusion = DensityDiffusion::antuono;
     WallSlip slip = WallSlip::noSlip;
+    double repulsionRange = 0;     // wall repulsion acts within this distance of a wall particle [m]; 0: none
+    double repulsionStrength = 0;  // its potential scale D [m^2/s^2]
     EquationOfState eos;
 };
 

@@ -135,6 +135,10 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     const Dictionary& bc = sc.subDict("boundary");
     bc.getChoice("type", {"adami"});
     p.slip = bc.getChoice("slip", {"noSlip", "freeSlip"}, "noSlip") == "noSlip" ? WallSlip::noSlip : WallSlip::freeSlip;
+    // repulsionRange: the range r0 of the wall repulsion as a fraction of dx (default 0.75; 0: Adami alone, as
+    // before); repulsionStrength: its potential scale D as a multiple of c0^2.
+    p.repulsionRange = bc.getOrDefault<double>("repulsionRange", 0.75, between(0, 1)) * dx;
+    p.repulsionStrength = bc.getOrDefault<double>("repulsionStrength", 1.0, between(0, 100)) * p.c0 * p.c0;
 
     const Dictionary& ti = sc.subDict("timeIntegration");
     num.integrator = ti.getChoice("type", {"forwardEuler", "symplectic", "verlet"});

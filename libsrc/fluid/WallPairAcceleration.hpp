@@ -5,7 +5,15 @@
 //   artificial: alpha h c0 rho0 / rho_i  pi_ik grad_i W_ik,  pi_ik V_k = (u~_k - u_i) . r_ik / (r^2 + eta^2)
 //   laminar:    nu (1 + rho_k / rho_i) V_k (r_ik . grad_i W_ik) / (r^2 + eta^2) (u_i - u~_k)       (Morris et al. 1997)
 // with u~_k the velocity the wall shows the viscous term (Adami's no-slip mirror); free-slip walls add no viscous
-// term. grad_i W_ik = F r_ik, F = Kernel::gradFactor(r, h).
+// term. grad_i W_ik = F r_ik, F = Kernel::gradFactor(r, h). Optionally a short-range repulsion, the force of the
+// potential Phi(r) = D/2 (r0/r - 1)^2 for r < r0:
+//   repulsion:  D (r0/r - 1) r0 / r^2  r_ik / r
+// With r0 = 0.75 dx it acts only on a particle less than 0.25 dx from the face (the first fluid row rests at r = dx
+// from the first wall row), so still water never feels it; D = c0^2 makes its stiffness the fluid's own (the step's
+// acoustic limit covers it) and stops a particle arriving at up to about c0 / 3 before the face. Being a potential
+// force it creates no energy: what it stores while a particle is near the face it gives back.
+#include <cmath>
+
 #include "fluid/FluidFields.hpp"
 
 namespace op {
@@ -16,13 +24,17 @@ struct ViscousCoefficients {
     double artificial = 0;  // alpha h c0 rho0
     double nu = 0;
     double eta2 = 0;  // (0.1 h)^2
+    double r0 = 0, r02 = 0, D = 0;  // the wall repulsion's range and strength (0: none)
     bool wallViscous = false;  // no-slip walls with a viscous model
 
     // A model whose coefficient is zero is none: its pair term is not assembled.
     explicit ViscousCoefficients(const FluidParameters& par)
         : artificial(par.viscosity == ViscosityModel::artificial ? par.alpha * par.h * par.c0 * par.rho0 : 0.0),
           nu(par.viscosity == ViscosityModel::laminar ? par.nu : 0.0),
-          eta2(0.01 * par.h * par.h) {
+          eta2(0.01 * par.h * par.h),
+          r0(par.repulsionRange),
+          r02(par.repulsionRange * par.repulsionRange),
+          D(par.repulsionStrength) {
         model = artificial > 0 ? ViscosityModel::artificial : nu > 0 ? ViscosityModel::laminar : ViscosityModel::none;
         wallViscous = par.slip == WallSlip::noSlip && model != ViscosityModel::none;
     }
@@ -34,6 +46,10 @@ inline Vec<Dim> wallPairAcceleration(const FluidFields<Dim>& f, const ViscousCoe
                                      std::size_t k, const Vec<Dim>& rik, double r2, double F) {
     const double FV = F * f.Vc[k], rhoi = f.rho[i];
     Vec<Dim> acc = (-(f.p[i] + f.p[k]) / rhoi * FV) * rik;
+    if (r2 < vc.r02 && r2 > 0) {
+        const double r = std::sqrt(r2);
+        acc += (vc.D * (vc.r0 / r - 1) * vc.r0 / (r2 * r)) * rik;
+    }
     if (!vc.wallViscous) return acc;
     if (vc.model == ViscosityModel::artificial) {
         double uDotR = 0;

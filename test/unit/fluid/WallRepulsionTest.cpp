@@ -1,0 +1,94 @@
+// A lone fluid particle (no fluid neighbours) against the default walls (Adami with the wall repulsion): it stays
+// out of the wall. Walls as genParticles builds them: four layers, faces at y = 0 and x = 0. (The dam breaks show
+// why the repulsion is the default: there film particles of near-zero pressure got 0.8 dx in with Adami alone.)
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fluid/DeltaSphSolver.hpp"
+#include "fluid/functionObjects/WallPenetration.hpp"
+
+namespace {
+
+constexpr double dx = 0.01, g = 9.81;
+
+struct LoneRun {
+    double deepest = 0;  // largest depth past a face over the run [dx]
+    double energyRise = 0;  // largest rise of u^2/2 + g y above its start, over g y at the start
+    double lowest = 1e30;   // lowest height reached [m]
+    op::Vec2 x0, x, u;
+};
+
+// A floor (and, with sideWall, a wall at x = 0), one fluid particle at start, falling for duration seconds.
+LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionRange, double duration) {
+    op::FluidScene<2> scene;
+    auto& ps = scene.particles;
+    std::int64_t id = 0;
+    for (int j = -4; j < 30; ++j)
+        for (int i = -4; i < 30; ++i)
+            if (j < 0 || (sideWall && i < 0)) ps.append(op::Vec2((i + 0.5) * dx, (j + 0.5) * dx), op::ParticleKind::wall, id++);
+    ps.append(start, op::ParticleKind::fluid, id++);
+    ps.sortByKind();
+    scene.gravity = op::Vec2(0, -g);
+    auto& p = scene.parameters;
+    p.rho0 = 1000;
+    p.c0 = 10 * std::sqrt(g * 0.3);  // a 0.3 m deep tank's
+    p.dx = dx;
+    p.kernel = "renormalisedGaussian";
+    p.h = 1.33 * dx;
+    p.supportRadius = 3 * p.h;
+    p.alpha = 0.02;
+    p.delta = 0.1;
+    p.eos.rho0 = p.rho0;
+    p.eos.c0 = p.c0;
+    p.repulsionRange = repulsionRange * dx;
+    p.repulsionStrength = p.c0 * p.c0;
+    op::DeltaSphSolver<2> solver(std::move(scene), op::FluidNumerics{}, false);
+    LoneRun run;
+    run.x0 = start;
+    double t = 0;
+    while (t < duration) {
+        const double dt = solver.stableDeltaT(0.2);
+        solver.step(dt, t + dt);
+        t += dt;
+        run.deepest = std::max(run.deepest, op::WallPenetration<2>::measure(solver.scene(), 0.1).maxDepth / dx);
+        const auto& ps = solver.scene().particles;
+        const std::size_t i = solver.scene().fluidBegin();
+        const auto& u = ps.field("velocity");
+        const double e = 0.5 * (u(i, 0) * u(i, 0) + u(i, 1) * u(i, 1)) + g * ps.x(1)[i];
+        run.energyRise = std::max(run.energyRise, (e - g * start[1]) / (g * start[1]));
+        run.lowest = std::min(run.lowest, ps.x(1)[i]);
+    }
+    const auto& s = solver.scene();
+    const std::size_t i = s.fluidBegin();
+    run.x = s.particles.position(i);
+    run.u = op::Vec2(s.particles.field("velocity")(i, 0), s.particles.field("velocity")(i, 1));
+    return run;
+}
+
+}  // namespace
+
+// The walls issue asks that such a particle come to rest on the floor; it does not: the Adami pressure it meets
+// is an almost elastic spring: the particle turns 1.4 dx above the face, before the repulsion's range, and over 3 s
+// keeps bouncing to about 4 dx of its 10 dx. What is asserted is what holds: it never gets into the floor and the
+// bounces create no energy.
+TEST_CASE("a lone particle dropped onto a floor stays out of it and bounces without gaining energy",
+          "[deltaSph][walls]") {
+    const LoneRun run = dropLoneParticle(op::Vec2(0.1, 0.1), false, 0.75, 3.0);  // lands at 1.4 m/s after 0.14 s
+    INFO("deepest " << run.deepest << " dx, lowest y = " << run.lowest / dx << " dx, at the end y = " << run.x[1] / dx
+                    << " dx, |u| " << run.u.norm() << " m/s; energy rise " << run.energyRise);
+    CHECK(run.deepest <= 0.1);  // the walls issue's check
+    CHECK(run.lowest > 0);      // on the floor's fluid side throughout
+    CHECK(run.energyRise < 0.01);
+}
+
+TEST_CASE("a lone particle released beside a vertical wall falls along it", "[deltaSph][walls]") {
+    const double duration = 0.1;
+    const LoneRun run = dropLoneParticle(op::Vec2(0.5 * dx, 0.25), true, 0.75, duration);
+    const double freeFall = 0.5 * g * duration * duration;
+    INFO("deepest " << run.deepest << " dx; x = " << run.x[0] / dx << " dx; fell " << (run.x0[1] - run.x[1])
+                    << " m of free fall's " << freeFall << " m");
+    CHECK(run.deepest <= 0.1);
+    CHECK(run.x[0] > 0);
+    CHECK(run.x[0] < 2 * dx);  // along the wall, not pushed off it
+    CHECK(run.x0[1] - run.x[1] > 0.5 * freeFall);  // falling (the no-slip wall's viscosity brakes it)
+}
