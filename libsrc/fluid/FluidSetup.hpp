@@ -14,8 +14,9 @@
 //                            viscosity        { type artificial; alpha 0.02; }
 //                                none | artificial (alpha) | laminar (nu [m^2/s], Morris et al. 1997)
 //                            boundary         { type adami; slip noSlip; }   noSlip | freeSlip
-//                                repulsionRange 0.75; repulsionStrength 1;   (defaults) a wall repulsion within 0.75 dx of each
-//                                wall particle, D = 1 c0^2 (WallPairAcceleration.hpp); range 0: none
+//                                repulsionRange 0; repulsionStrength 1;   (defaults) a wall repulsion within
+//                                range dx of each wall particle, D = strength c0^2 (WallPairAcceleration.hpp);
+//                                range 0: none, Adami alone (the dam breaks use 0.75)
 //                            timeIntegration  { type symplectic; }   symplectic | verlet (eulerEvery 40;) | forwardEuler
 //                            neighbourSearch  { skin 0.1; }   skin as a fraction of the support radius
 //                            shifting         { type none; }   none | deltaPlus (R 0.2; n 4; maxShift 0.1;)

@@ -46,6 +46,24 @@ double couette(double y, double t, double U0) {
     return u;
 }
 
+// The solver's default schemes (renormalised Gaussian hdx 1.33, Antuono delta 0.1) with the laminar viscosity.
+op::FluidParameters laminarParameters(double rho0, double c0, double dx, double kinematicViscosity) {
+    op::FluidParameters p;
+    p.rho0 = rho0;
+    p.c0 = c0;
+    p.dx = dx;
+    p.kernel = "renormalisedGaussian";
+    p.h = 1.33 * dx;
+    p.supportRadius = 3 * p.h;
+    p.viscosity = op::ViscosityModel::laminar;
+    p.nu = kinematicViscosity;
+    p.delta = 0.1;
+    p.diffusion = op::DensityDiffusion::antuono;
+    p.eos.rho0 = p.rho0;
+    p.eos.c0 = p.c0;
+    return p;
+}
+
 op::FluidScene<2> channel(int nAcross, Drive drive, double uMax, int columns, int wallLayers) {
     const double dx = L / nAcross;
     op::FluidScene<2> scene;
@@ -64,19 +82,7 @@ op::FluidScene<2> channel(int nAcross, Drive drive, double uMax, int columns, in
             if (ps.x(1)[k] > L) u(k, 0) = uMax;
     const double F = 8 * nu * uMax / (L * L);
     scene.gravity = drive == Drive::bodyForce ? op::Vec2(F, 0) : op::Vec2(0, 0);
-    auto& p = scene.parameters;
-    p.rho0 = 1000;
-    p.c0 = 10 * uMax;
-    p.dx = dx;
-    p.kernel = "renormalisedGaussian";
-    p.h = 1.33 * dx;
-    p.supportRadius = 3 * p.h;
-    p.viscosity = op::ViscosityModel::laminar;
-    p.nu = nu;
-    p.delta = 0.1;
-    p.diffusion = op::DensityDiffusion::antuono;
-    p.eos.rho0 = p.rho0;
-    p.eos.c0 = p.c0;
+    scene.parameters = laminarParameters(1000, 10 * uMax, dx, nu);
     return scene;
 }
 
@@ -177,19 +183,8 @@ double taylorGreenError(int n, double tEnd) {
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) ps.append(op::Vec2((i + 0.5) * dx, (j + 0.5) * dx), op::ParticleKind::fluid, j * n + i);
     ps.sortByKind();
-    auto& p = scene.parameters;
-    p.rho0 = 1;
-    p.c0 = 10 * U;
-    p.dx = dx;
-    p.kernel = "renormalisedGaussian";
-    p.h = 1.33 * dx;
-    p.supportRadius = 3 * p.h;
-    p.viscosity = op::ViscosityModel::laminar;
-    p.nu = U * side / Re;
-    p.delta = 0.1;
-    p.diffusion = op::DensityDiffusion::antuono;
-    p.eos.rho0 = p.rho0;
-    p.eos.c0 = p.c0;
+    scene.parameters = laminarParameters(1, 10 * U, dx, U * side / Re);
+    const auto& p = scene.parameters;
     auto& u = ps.addField("velocity", op::FieldType::vector);
     auto& rho = ps.addField("density", op::FieldType::scalar);
     for (std::size_t i = 0; i < ps.size(); ++i) {
