@@ -29,7 +29,13 @@ function(op_add_catch_tests exe module folder prefix label)
   endforeach()
   target_link_libraries(${exe} PRIVATE op_catch_main)
   target_compile_definitions(${exe} PRIVATE OP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  catch_discover_tests(${exe} TEST_PREFIX "${prefix}" PROPERTIES LABELS ${label}
+  # The fluid validations run one thread each: under ctest -j 2 two of them with two OpenMP threads apiece spin
+  # against each other and took three times as long (145 s against 36 s for the Poiseuille case).
+  set(environment "")
+  if(exe STREQUAL "validation_fluid")
+    set(environment ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
+  catch_discover_tests(${exe} TEST_PREFIX "${prefix}" PROPERTIES LABELS ${label} ${environment}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
@@ -47,11 +53,7 @@ set_tests_properties("tools: the 2D added-mass boundary elements give the square
 foreach(module fluid solid vortex)
   op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
 endforeach()
-# The fluid validations run one thread each: under ctest -j 2 two of them with two OpenMP threads apiece spin
-# against each other and take three times as long.
-if(TARGET validation_fluid)
-  set_property(TARGET validation_fluid PROPERTY CROSSCOMPILING_EMULATOR ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1)
-endif()
+
 
 # Solver tests: Catch2 cases that run a solver's binary (its path in OP_<SOLVER>) on small cases in a temporary
 # folder, e.g. a restart against the straight run; a second or two each in Release, so labelled "fast".
