@@ -54,7 +54,6 @@ foreach(module fluid solid vortex)
   op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
 endforeach()
 
-
 # Solver tests: Catch2 cases that run a solver's binary (its path in OP_<SOLVER>) on small cases in a temporary
 # folder, e.g. a restart against the straight run; a second or two each in Release, so labelled "fast".
 if(TARGET vortexPlate)

@@ -20,6 +20,7 @@ def check(case=".", name="walls", tolerance=0.1):
             rows += 1
             worst = max(worst, (depth, t, int(inside), int(beyond)))
     depth, t, inside, beyond = worst
-    message = (f"walls: deepest fluid particle {depth:.3f} dx past a wall face (at t = {t:.4g} s, {inside} inside, "
-               f"{beyond} past {tolerance} dx) over {rows} samples; tolerance {tolerance} dx")
+    where = f" (at t = {t:.4g} s, {inside} inside, {beyond} past {tolerance} dx)" if depth > 0 else ""
+    message = (f"walls: deepest fluid particle {depth:.3f} dx past a wall face{where} over {rows} samples; "
+               f"tolerance {tolerance} dx")
     return rows > 0 and depth <= tolerance, message

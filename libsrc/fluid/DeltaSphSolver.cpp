@@ -95,6 +95,12 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
             domainMax_[d] += par.supportRadius + extra;
         }
     }
+    // A wrapped wall particle would leave the place its motion or body puts it: periodic axes take fixed walls only.
+    if (std::find(numerics_.periodic.begin(), numerics_.periodic.end(), true) != numerics_.periodic.end() &&
+        (!motion.empty() || !bodies.empty()))
+        throw InputError("constant/fluidProperties: domain/periodic: periodic axes work with fixed walls only; this "
+                         "case has " + std::string(motion.empty() ? "floating bodies (constant/rigidBodies)"
+                                                                   : "moving walls (constant/wallMotion)"));
     bodies.checkNotPrescribed(motion);
     motion_ = std::move(motion);
     bodies_ = std::move(bodies);
@@ -138,7 +144,7 @@ void DeltaSphSolver<Dim>::evaluateWith() {
     const FluidParameters& par = scene_.parameters;
     if (f_.wallEnd > f_.wallBegin) wallBoundaryAdami<Dim, Kernel>(f_, cells_, par, scene_.gravity);
     if (par.diffusion == DensityDiffusion::antuono) renormalisedDensityGradient<Dim, Kernel>(f_, cells_, par, gradRho_);
-    const ViscosityModel viscosity = ViscousCoefficients(par).model;
+    const ViscosityModel viscosity = PairCoefficients(par).model;
     auto run = [&](auto diffusionTag) {
         constexpr DensityDiffusion D = decltype(diffusionTag)::value;
         switch (viscosity) {
@@ -474,11 +480,13 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     os << "Kernel: " << par.kernel << ", dx " << par.dx << ", h " << par.h << " (h/dx " << par.h / par.dx
        << "), support " << par.supportRadius << "\n";
     os << "Passes:";
-    if (f_.wallEnd > f_.wallBegin)
+    if (f_.wallEnd > f_.wallBegin) {
         os << " wallBoundary(adami, " << (par.slip == WallSlip::noSlip ? "noSlip" : "freeSlip");
-    if (f_.wallEnd > f_.wallBegin && par.repulsionRange > 0)
-        os << ", repulsion within " << par.repulsionRange / par.dx << " dx, D " << par.repulsionStrength << " m^2/s^2";
-    if (f_.wallEnd > f_.wallBegin) os << ")";
+        if (par.repulsionRange > 0)
+            os << ", repulsion within " << par.repulsionRange / par.dx << " dx, D " << par.repulsionStrength
+               << " m^2/s^2";
+        os << ")";
+    }
     if (par.diffusion == DensityDiffusion::antuono) os << " densityGradient(renormalised)";
     os << " rates(continuity, momentum";
     if (par.viscosity == ViscosityModel::artificial && par.alpha > 0) os << ", artificialViscosity alpha " << par.alpha;

@@ -28,9 +28,11 @@ namespace op {
 template <int Dim, class Kernel, DensityDiffusion Diffusion, ViscosityModel Viscosity>
 void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidParameters& par, const Vec<Dim>& gravity,
                 const std::array<std::vector<double>, Dim>& gradRho) {
-    const double h = par.h, eta2 = 0.01 * h * h;
+    const double h = par.h;
     const double rc2 = cells.searchRadius() * cells.searchRadius();
-    const ViscousCoefficients vc(par);
+    const PairCoefficients vc(par);
+    const double eta2 = vc.eta2;
+    // The factor of the summed viscous term: nu (laminar) or alpha h c0 rho0 / rho_i (artificial, per particle).
     const double viscCoeff = Viscosity == ViscosityModel::laminar ? vc.nu : vc.artificial;
     const double diffCoeff = 2 * par.delta * h * par.c0;
     // rho^H_ji = rho0 g . r_ji / c0^2 (Fourtakas): the first-order form is exact for the linear equation of state

@@ -9,17 +9,19 @@
 // potential Phi(r) = D/2 (r0/r - 1)^2 for r < r0:
 //   repulsion:  D (r0/r - 1) r0 / r^2  r_ik / r
 // With r0 = 0.75 dx it acts only on a particle less than 0.25 dx from the face (the first fluid row rests at r = dx
-// from the first wall row), so still water never feels it; D = c0^2 makes its stiffness the fluid's own (the step's
-// acoustic limit covers it) and stops a particle arriving at up to about c0 / 3 before the face. Being a potential
-// force it creates no energy: what it stores while a particle is near the face it gives back.
+// from the first wall row), so still water never feels it. D = c0^2 makes its stiffness at r0, D / r0^2, the
+// fluid's own (omega dt = 0.35 at maxCo 0.2; nearer, the step's acceleration limit takes over). Its barrier at the
+// face is D/8 above a wall particle (it stops a particle of up to c0/2 there) but only 0.004 D midway between two,
+// where it reaches D/4 at the first row's depth (0.5 dx in): a fast particle aimed between two wall particles gets
+// in by up to half a layer. Being a potential force it creates no energy: what it stores it gives back.
 #include <cmath>
 
 #include "fluid/FluidFields.hpp"
 
 namespace op {
 
-// The per-pair constants of the viscous terms, from the parameters once per pass.
-struct ViscousCoefficients {
+// The per-pair constants of the viscous terms and of the wall repulsion, from the parameters once per pass.
+struct PairCoefficients {
     ViscosityModel model = ViscosityModel::none;
     double artificial = 0;  // alpha h c0 rho0
     double nu = 0;
@@ -28,7 +30,7 @@ struct ViscousCoefficients {
     bool wallViscous = false;  // no-slip walls with a viscous model
 
     // A model whose coefficient is zero is none: its pair term is not assembled.
-    explicit ViscousCoefficients(const FluidParameters& par)
+    explicit PairCoefficients(const FluidParameters& par)
         : artificial(par.viscosity == ViscosityModel::artificial ? par.alpha * par.h * par.c0 * par.rho0 : 0.0),
           nu(par.viscosity == ViscosityModel::laminar ? par.nu : 0.0),
           eta2(0.01 * par.h * par.h),
@@ -42,7 +44,7 @@ struct ViscousCoefficients {
 
 // The acceleration of fluid particle i from wall particle k; rik = x_i - x_k, F the kernel's gradient factor.
 template <int Dim>
-inline Vec<Dim> wallPairAcceleration(const FluidFields<Dim>& f, const ViscousCoefficients& vc, std::size_t i,
+inline Vec<Dim> wallPairAcceleration(const FluidFields<Dim>& f, const PairCoefficients& vc, std::size_t i,
                                      std::size_t k, const Vec<Dim>& rik, double r2, double F) {
     const double FV = F * f.Vc[k], rhoi = f.rho[i];
     Vec<Dim> acc = (-(f.p[i] + f.p[k]) / rhoi * FV) * rik;

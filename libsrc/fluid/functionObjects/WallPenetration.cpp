@@ -131,8 +131,9 @@ void WallPenetration<Dim>::execute(const Time& time, const FluidScene<Dim>& scen
     for (int d = 0; d < Dim; ++d) os << (d ? " " : "") << scene.particles.x(d)[s.deepestIndex];
     os << "), " << s.maxDepth / dx << " dx";
     if (stop_)
-        throw FatalError(os.str() + " (stop true). The last time folder written is intact; the wall condition does "
-                                    "not hold this particle: try a smaller maxCo or more wall layers.");
+        throw FatalError(os.str() + " (stop true). The last time folder written is intact; the walls do not hold "
+                                    "this particle: try the wall repulsion (system/sphSchemes boundary "
+                                    "{ repulsionRange 0.75; }) or a smaller maxCo.");
     std::cout << os.str() << "\n";
 }
 

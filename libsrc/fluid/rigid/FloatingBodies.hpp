@@ -136,7 +136,7 @@ void FloatingBodies<Dim>::computeForces(const FluidFields<Dim>& f, const Particl
                                         const CellList<Dim>& cells, const FluidParameters& par) {
     if (bodies_.empty()) return;
     const double h = par.h;
-    const ViscousCoefficients vc(par);
+    const PairCoefficients vc(par);
     const IntField& region = ps.intField("region");
     particleForce_.assign(Dim * f.wallEnd, 0.0);
     contactParticleForce_.assign(Dim * f.wallEnd, 0.0);

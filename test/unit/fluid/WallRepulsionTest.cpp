@@ -1,6 +1,5 @@
-// A lone fluid particle (no fluid neighbours) against the default walls (Adami with the wall repulsion): it stays
-// out of the wall. Walls as genParticles builds them: four layers, faces at y = 0 and x = 0. (The dam breaks show
-// why the repulsion is the default: there film particles of near-zero pressure got 0.8 dx in with Adami alone.)
+// A lone fluid particle (no fluid neighbours) against Adami walls with the wall repulsion (the dam breaks' setting):
+// it stays out of the wall. Walls as genParticles builds them: four layers, faces at y = 0 and x = 0.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -19,7 +18,8 @@ struct LoneRun {
 };
 
 // A floor (and, with sideWall, a wall at x = 0), one fluid particle at start, falling for duration seconds.
-LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionRange, double duration) {
+LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionRange, double duration,
+                         const op::Vec2& velocity = op::Vec2::Zero()) {
     op::FluidScene<2> scene;
     auto& ps = scene.particles;
     std::int64_t id = 0;
@@ -28,6 +28,8 @@ LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionR
             if (j < 0 || (sideWall && i < 0)) ps.append(op::Vec2((i + 0.5) * dx, (j + 0.5) * dx), op::ParticleKind::wall, id++);
     ps.append(start, op::ParticleKind::fluid, id++);
     ps.sortByKind();
+    auto& u0 = ps.addField("velocity", op::FieldType::vector);
+    for (int d = 0; d < 2; ++d) u0(ps.kindBegin(op::ParticleKind::fluid), d) = velocity[d];
     scene.gravity = op::Vec2(0, -g);
     auto& p = scene.parameters;
     p.rho0 = 1000;
@@ -91,4 +93,37 @@ TEST_CASE("a lone particle released beside a vertical wall falls along it", "[de
     CHECK(run.x[0] > 0);
     CHECK(run.x[0] < 2 * dx);  // along the wall, not pushed off it
     CHECK(run.x0[1] - run.x[1] > 0.5 * freeFall);  // falling (the no-slip wall's viscosity brakes it)
+}
+
+// The repulsion is the force of its potential Phi(r) = D/2 (r0/r - 1)^2 (so it can create no energy), zero from r0
+// out, and pushes the fluid particle away from the wall particle. Checked on wallPairAcceleration alone (pressure
+// zero, no viscosity), against a central difference of Phi.
+TEST_CASE("the wall repulsion is the gradient of its potential and ends at its range", "[deltaSph][walls]") {
+    op::FluidParameters par;
+    par.h = 1.33 * dx;
+    par.viscosity = op::ViscosityModel::none;
+    par.repulsionRange = 0.75 * dx;
+    par.repulsionStrength = 17.0 * 17.0;
+    const op::PairCoefficients pc(par);
+    double x[2][2] = {{0, 0}, {0, 0}}, zero[2] = {0, 0}, rho[2] = {1000, 1000}, V[2] = {dx * dx, dx * dx};
+    op::FluidFields<2> f;
+    f.x = {x[0], x[1]};
+    f.u = {zero, zero};
+    f.wallViscousU = {zero, zero};
+    f.p = zero;
+    f.rho = rho;
+    f.Vc = V;
+    const double r0 = par.repulsionRange, D = par.repulsionStrength;
+    auto phi = [&](double r) { return r < r0 ? 0.5 * D * (r0 / r - 1) * (r0 / r - 1) : 0.0; };
+    const op::Vec2 dir = op::Vec2(0.6, 0.8);
+    for (double r : {0.3 * dx, 0.5 * dx, 0.7 * dx, 0.74 * dx}) {
+        const op::Vec2 a = op::wallPairAcceleration(f, pc, 0, 1, op::Vec2(r * dir), r * r, 0.0);
+        const double e = 1e-6 * dx, expected = -(phi(r + e) - phi(r - e)) / (2 * e);
+        INFO("r = " << r / dx << " dx");
+        CHECK(a.dot(dir) == Approx(expected).epsilon(1e-6));
+        CHECK(a.dot(dir) > 0);                                  // away from the wall particle
+        CHECK(std::abs(a[0] * dir[1] - a[1] * dir[0]) < 1e-9 * a.norm());  // central
+    }
+    for (double r : {0.75 * dx, dx})
+        CHECK(op::wallPairAcceleration(f, pc, 0, 1, op::Vec2(r * dir), r * r, 0.0).norm() == 0);
 }
