@@ -4,10 +4,12 @@
 //   D u_i/Dt   = - 1/rho_i sum_j (p_i + p_j) grad_i W_ij V_j  +  g  +  viscous_i
 // with the viscous term chosen at compile time:
 //   artificial  alpha h c0 rho0 / rho_i sum_j pi_ij grad_i W_ij,   V_j pi_ij = (u_j - u_i) . r_ji / (|r_ji|^2 + eta^2)
-//   laminar     nu sum_j (1 + rho_j / rho_i) V_j (r_ij . grad_i W_ij) / (|r_ij|^2 + eta^2) (u_i - u_j)
-//               (Morris, Fox & Zhu 1997, mu = rho nu: the exact Laplacian of a linear shear flow, so plane
-//               Couette and Poiseuille flows converge to the Navier-Stokes solution)
-//   eta = 0.1 h. The wall pairs' terms are WallPairAcceleration's.
+//   laminar     nu sum_j (1 + rho_j / rho_i) V_j (r_ij . grad_i W_ij) / |r_ij|^2 (u_i - u_j)
+//               (Morris, Fox & Zhu 1997, mu = rho nu), without Morris' softening eta^2 in the denominator: our
+//               kernels' grad W / r is finite at r = 0, and eta = 0.1 h took 1.7 % off the nearest pairs' term, a
+//               viscosity deficit that does not fall with dx (Poiseuille's steady error stalled at 0.85-0.89 % from
+//               40 particles across; 0.18 % at 40 without it)
+//   eta = 0.1 h in the artificial term (part of its definition). The wall pairs' terms are WallPairAcceleration's.
 // with V_j = m_j / rho_j for fluid and the wall particle's volume for walls (Adami's dummy particles; the wall
 // velocity is the prescribed one in the continuity sum and the no-slip mirror in the viscous sum). The diffusion D_i
 // runs over fluid pairs only and is chosen at compile time, so delta = 0 or alpha = 0 costs nothing:
@@ -96,7 +98,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                         sV0 += viscous * rij[0], sV1 += viscous * rij[1];
                         if constexpr (Dim == 3) sV2 += viscous * rij[2];
                     } else if constexpr (Viscosity == ViscosityModel::laminar) {
-                        const double c = FV * (1.0 + rhoj[j] * invRhoI) * r2 / (r2 + softening);
+                        const double c = FV * (1.0 + rhoj[j] * invRhoI);
                         sV0 += c * (us[0] - uj[0][j]), sV1 += c * (us[1] - uj[1][j]);
                         if constexpr (Dim == 3) sV2 += c * (us[2] - uj[2][j]);
                     }

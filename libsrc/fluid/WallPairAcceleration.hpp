@@ -3,7 +3,8 @@
 // floating bodies' reaction (each body feels minus the sum over its particles of m_i times this):
 //   pressure:   - (p_i + p_k) grad_i W_ik V_k / rho_i
 //   artificial: alpha h c0 rho0 / rho_i  pi_ik grad_i W_ik,  pi_ik V_k = (u~_k - u_i) . r_ik / (r^2 + eta^2)
-//   laminar:    nu (1 + rho_k / rho_i) V_k (r_ik . grad_i W_ik) / (r^2 + eta^2) (u_i - u~_k)       (Morris et al. 1997)
+//   laminar:    nu (1 + rho_k / rho_i) V_k (r_ik . grad_i W_ik) / r^2 (u_i - u~_k)   (Morris et al. 1997; no eta:
+//               FluidRates.hpp says why)
 // with u~_k the velocity the wall shows the viscous term (Adami's no-slip mirror); free-slip walls add no viscous
 // term. grad_i W_ik = F r_ik, F = Kernel::gradFactor(r, h). Optionally a short-range repulsion, the force of the
 // potential Phi(r) = D/2 (r0/r - 1)^2 for r < r0:
@@ -25,7 +26,7 @@ struct PairCoefficients {
     ViscosityModel model = ViscosityModel::none;
     double artificial = 0;  // alpha h c0 rho0
     double nu = 0;
-    double eta2 = 0;  // (0.1 h)^2
+    double eta2 = 0;  // (0.1 h)^2, the artificial viscosity's softening
     double r0 = 0, r02 = 0, D = 0;  // the wall repulsion's range and strength (0: none)
     bool wallViscous = false;  // no-slip walls with a viscous model
 
@@ -58,7 +59,7 @@ inline Vec<Dim> wallPairAcceleration(const FluidFields<Dim>& f, const PairCoeffi
         for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][k] - f.u[d][i]) * rik[d];
         acc += (vc.artificial / rhoi * (-uDotR / (r2 + vc.eta2)) * FV) * rik;
     } else {
-        const double c = vc.nu * (1.0 + f.rho[k] / rhoi) * FV * r2 / (r2 + vc.eta2);
+        const double c = vc.nu * (1.0 + f.rho[k] / rhoi) * FV;
         for (int d = 0; d < Dim; ++d) acc[d] += c * (f.u[d][i] - f.wallViscousU[d][k]);
     }
     return acc;

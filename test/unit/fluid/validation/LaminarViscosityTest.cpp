@@ -129,7 +129,10 @@ void checkChannel(Drive drive, const char* name) {
         worst.push_back(e.worst);
     }
     for (double w : worst) CHECK(w < 0.02);  // the 2 % at every resolution
-    CHECK(worst[2] < worst[0]);              // converging
+    // Converging at least at first order (measured 2026-12-23: Poiseuille 0.65, 0.18, 0.065 %; Couette 0.78, 0.16,
+    // 0.054 %: close to second order).
+    CHECK(worst[1] < 0.5 * worst[0]);
+    CHECK(worst[2] < 0.5 * worst[1]);
 }
 
 }  // namespace
@@ -221,8 +224,8 @@ double taylorGreenError(int n, double tEnd) {
 }  // namespace
 
 TEST_CASE("laminar viscosity: the Taylor-Green vortex at Re 100 decays at the analytic rate", "[deltaSph][laminar]") {
-    // 25^2 gives 9.7 %, 50^2 5.1 %, 100^2 1.9 % (2026-12-23): first order, the early transient of the lattice
-    // start dominating; without shifting the flow goes disordered by t = 0.2 and the energy collapses (0.02 at t = 1).
+    // 50^2 gives 5.2 %, 100^2 0.63 % (2026-12-23; with Morris' eta^2 softening 5.1 % and 1.9 %). Without shifting
+    // the flow goes disordered by t = 0.2 and the energy collapses (0.02 at t = 1 against 0.21).
     const double coarse = taylorGreenError(50, 1.0), fine = taylorGreenError(100, 1.0);
     WARN("largest relative KE error over t <= 1: " << coarse << " (50^2), " << fine << " (100^2)");
     CHECK(fine < 0.05);  // the 5 %
