@@ -1,6 +1,6 @@
 # One shared library, built from one object library per module so that a module
 # (and its unit tests) compiles on its own while another is being edited.
-set(OP_MODULES core particles io functionObjects fluid solid vortex)
+set(OP_MODULES core particles io functionObjects fluid solid vortex fsi)
 
 configure_file(core/Version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Version.hpp @ONLY)
 

@@ -43,7 +43,8 @@ PeriodicBox<Dim> periodicBox(const FluidNumerics& num) {
 
 template <int Dim>
 DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart,
-                                    double startTime, WallMotion<Dim> motion, FloatingBodies<Dim> bodies)
+                                    double startTime, WallMotion<Dim> motion, FloatingBodies<Dim> bodies,
+                                    StructureWalls<Dim> structure)
     : scene_(std::move(scene)),
       numerics_(numerics),
       cells_(scene_.parameters.supportRadius, periodicBox<Dim>(numerics),
@@ -98,13 +99,15 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
     }
     // A wrapped wall particle would leave the place its motion or body puts it: periodic axes take fixed walls only.
     if (std::find(numerics_.periodic.begin(), numerics_.periodic.end(), true) != numerics_.periodic.end() &&
-        (!motion.empty() || !bodies.empty()))
+        (!motion.empty() || !bodies.empty() || !structure.empty()))
         throw InputError("constant/fluidProperties: domain/periodic: periodic axes work with fixed walls only; this "
-                         "case has " + std::string(motion.empty() ? "floating bodies (constant/rigidBodies)"
-                                                                   : "moving walls (constant/wallMotion)"));
+                         "case has " + std::string(!structure.empty() ? "a wetted structure"
+                                                   : motion.empty()   ? "floating bodies (constant/rigidBodies)"
+                                                                      : "moving walls (constant/wallMotion)"));
     bodies.checkNotPrescribed(motion);
     motion_ = std::move(motion);
     bodies_ = std::move(bodies);
+    structure_ = std::move(structure);
     if (!restart) placeBoundaries(startTime);
     sortParticles();
     if (!restart) {
@@ -120,6 +123,7 @@ void DeltaSphSolver<Dim>::placeBoundaries(double time) {
     motion_.apply(f_, scene_.particles, time);
     bodies_.prescribe(time);
     bodies_.place(f_, scene_.particles);
+    structure_.place(f_, scene_.particles, time);
 }
 
 template <int Dim>
@@ -181,6 +185,7 @@ void DeltaSphSolver<Dim>::evaluateWith() {
     }
     // The floating bodies' fluid forces, from the rates just evaluated.
     bodies_.template computeForces<Kernel>(f_, scene_.particles, cells_, par);
+    structure_.template computeForces<Kernel>(f_, scene_.particles, cells_, par);
 }
 
 // Pressure from the equation of state and the current volumes m / rho (walls: their fixed volume), in the
@@ -242,6 +247,11 @@ StepStatistics DeltaSphSolver<Dim>::statistics(double dt) const {
 }
 
 template <int Dim>
+double DeltaSphSolver<Dim>::boundarySpeed(double dt) const {
+    return std::max({motion_.maxSpeed(), bodies_.maxPointSpeed(), structure_.maxSpeed(dt)});
+}
+
+template <int Dim>
 void DeltaSphSolver<Dim>::moved(double distance) {
     displacementSinceSort_ += distance;
     if (displacementSinceSort_ <= 0.5 * cells_.skin()) return;
@@ -285,7 +295,7 @@ void DeltaSphSolver<Dim>::stepForwardEuler(double dt, double time) {
     }
     bodies_.kick(0.5 * dt), bodies_.drift(dt), bodies_.kick(0.5 * dt);
     placeBoundaries(time);
-    moved(std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
+    moved(std::max(std::sqrt(umax2), boundarySpeed(dt)) * dt);
     evaluateRates();
 }
 
@@ -319,7 +329,7 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     bodies_.drift(0.5 * dt), bodies_.kick(0.5 * dt);
     placeBoundaries(time - 0.5 * dt);
     // The start-of-step copies must follow the particles if the predictor's move triggers a re-sort.
-    displacementSinceSort_ += 0.5 * std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt;
+    displacementSinceSort_ += 0.5 * std::max(std::sqrt(umax2), boundarySpeed(dt)) * dt;
     if (displacementSinceSort_ > 0.5 * cells_.skin()) sortCarrying();
     evaluateRates();
     umax2 = 0;
@@ -339,7 +349,7 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     bodies_.restoreStart();
     bodies_.drift(0.5 * dt), bodies_.kick(dt), bodies_.drift(0.5 * dt);
     placeBoundaries(time);
-    moved(0.5 * std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
+    moved(0.5 * std::max(std::sqrt(umax2), boundarySpeed(dt)) * dt);
 }
 
 // Verlet (Verlet 1967; DualSPHysics' default scheme), one rate evaluation per step:
@@ -375,7 +385,7 @@ void DeltaSphSolver<Dim>::stepVerlet(double dt, double time) {
     previousDeltaT_ = dt;
     bodies_.kick(0.5 * dt), bodies_.drift(dt), bodies_.kick(0.5 * dt);
     placeBoundaries(time);
-    moved(std::max({std::sqrt(umax2), motion_.maxSpeed(), bodies_.maxPointSpeed()}) * dt);
+    moved(std::max(std::sqrt(umax2), boundarySpeed(dt)) * dt);
     evaluateRates();
 }
 
@@ -521,6 +531,8 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
         os << "Damping zone: " << z.name << " (strength " << z.strength << " 1/s, exponent " << z.exponent << ")\n";
     for (const auto& m : motion_.describe()) os << "Moving walls: " << m << "\n";
     for (const auto& b : bodies_.describe()) os << "Floating body: " << b << "\n";
+    if (!structure_.empty())
+        os << "Structure: " << structure_.size() << " wall particles follow the wetted solid particles\n";
     if (numerics_.shifting.enabled)
         os << "Shifting: deltaPlus (R " << numerics_.shifting.R << ", n " << numerics_.shifting.n
            << ", free-surface detection by the renormalisation matrix)\n";

@@ -15,6 +15,7 @@
 
 #include "fluid/FluidFields.hpp"
 #include "fluid/FluidSetup.hpp"
+#include "fluid/StructureWalls.hpp"
 #include "fluid/WallMotion.hpp"
 #include "fluid/rigid/FloatingBodies.hpp"
 #include "particles/neighbours/CellList.hpp"
@@ -32,7 +33,7 @@ public:
     // Takes the scene (particles read from the start folder, parameters set), prepares the fields, and, at the
     // first start (no stored rates), initialises a hydrostatic state if asked and evaluates the rates once.
     DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& numerics, bool restart, double startTime = 0,
-                   WallMotion<Dim> motion = {}, FloatingBodies<Dim> bodies = {});
+                   WallMotion<Dim> motion = {}, FloatingBodies<Dim> bodies = {}, StructureWalls<Dim> structure = {});
 
     // The largest stable step from the acoustic (maxCo), force and viscous limits.
     double stableDeltaT(double maxCo) const;
@@ -41,6 +42,12 @@ public:
     // Sorts particles by cell now (before a write, so that a restart continues with the same order). It also ends
     // the Verlet scheme's two-level history: the next step is its Euler step, in a run and in its restart alike.
     void sortParticles();
+
+    // The walls that follow a deforming structure (fsiCoupled drives them); placeStructure(t) puts them where
+    // their state says they are at t, after the structure has moved.
+    StructureWalls<Dim>& structure() { return structure_; }
+    const StructureWalls<Dim>& structure() const { return structure_; }
+    void placeStructure(double time) { structure_.place(f_, scene_.particles, time); }
 
     StepStatistics statistics(double dt) const;
     const FluidScene<Dim>& scene() const { return scene_; }
@@ -78,6 +85,7 @@ private:
     void stepVerlet(double dt, double time);
     void sortNow();
     void moved(double distance);
+    double boundarySpeed(double dt) const;  // the fastest moving wall, body or structure particle over a step
     void placeBoundaries(double time);  // prescribed walls at time, floating bodies at their current state
     void sortCarrying();
     void shift(double dt);
@@ -98,7 +106,8 @@ private:
     std::array<std::vector<double>, Dim> shift_;
     std::vector<double> volume_;
     WallMotion<Dim> motion_;
-    FloatingBodies<Dim> bodies_;  // current particle volumes, refreshed at every rate evaluation
+    FloatingBodies<Dim> bodies_;
+    StructureWalls<Dim> structure_;
     double displacementSinceSort_ = 0;
     std::array<double, 3> domainMin_{}, domainMax_{};
 };

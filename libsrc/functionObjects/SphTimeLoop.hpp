@@ -1,5 +1,5 @@
 #pragma once
-// The time loop every SPH solver's main runs (deltaSphFluid, sphSolidFoam; fsiCoupled next), once the case is read
+// The time loop every SPH solver's main runs (deltaSphFluid, sphSolidFoam, fsiCoupled), once the case is read
 // and the solver built:
 //   describe the solver; print the stable time step at the start; stop there with -dryRun (nothing written);
 //   start the function objects; then each step: dt (the solver's stable step with adjustTimeStep, else deltaT),
@@ -17,6 +17,8 @@
 // and optionally
 //   StepStatistics statistics(double dt) const;          // courantMean, courantMax: printed each step
 //   std::string throughputDetail(double particleStepsPerSecond) const;   // appended to the throughput line
+//   std::vector<const ParticleSet<Dim>*> writtenSets() const;            // the sets written, when the solver keeps
+//                                                                        // more than the scene's (fsiCoupled)
 #include <iostream>
 #include <map>
 #include <string>
@@ -61,7 +63,10 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
         functions.step(time, solver.scene());
         if (time.writeTime()) {
             const auto uniform = solver.prepareWrite(time.timeName());
-            writer.write(time, solver.scene().particles, uniform);
+            if constexpr (requires { solver.writtenSets(); })
+                writer.write(time, solver.writtenSets(), uniform);
+            else
+                writer.write(time, solver.scene().particles, uniform);
         }
         monitor.endStep(time.value(), solver.particleCount(), time.elapsedCpuTime(), time.elapsedClockTime());
     }

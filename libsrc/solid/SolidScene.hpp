@@ -7,6 +7,8 @@
 //                           vonMises (equivalent stress)
 //   constraintForce: on clamped and prescribed particles, the force the rest of the body exerts on them
 //                    (m_i times the acceleration the momentum equation gives before the constraint overrides it)
+//   externalForce:   optional, a load on each particle [N per particle; N/m in 2D] held between setExternalForce
+//                    calls (fsiCoupled puts the fluid's force on the wetted particles there)
 //   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1),
 //               body (index into bodyNames)
 #include <memory>
@@ -62,7 +64,8 @@ struct SymmetryPlane {
 
 // Running totals for the energy budget (time integrals over the run; a few reductions per step).
 struct SolidEnergyTotals {
-    double external = 0;  // work done by the prescribed-velocity and clamped particles on the rest
+    double external = 0;  // work done by the prescribed-velocity and clamped particles on the rest, and by the loads
+                          // (gravity, externalForce) on the free particles
     double plastic = 0;   // sum_i V_i sigma_eq,i d epsbar_p,i
     double viscous = 0;   // dissipated by the artificial viscosity
     double contact = 0;   // taken up by contact (spring energy + damping + friction)
@@ -97,6 +100,7 @@ struct SolidScene {
     SolidContact contact;
     std::vector<SymmetryPlane> symmetryPlanes;
     SolidEnergyTotals energy;
+    Vec<Dim> gravity = Vec<Dim>::Zero();  // on every free particle (fsiCoupled: constant/g; sphSolidFoam: none)
 
     bool anyPlastic() const {
         for (const auto& m : materials)

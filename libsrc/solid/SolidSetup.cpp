@@ -84,14 +84,14 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
 
 }  // namespace
 
-SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir) {
+SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir, const std::string& schemes) {
     SolidCaseDictionaries d;
     const auto info = caseDir / "constant" / "particles" / "particleInfo";
     if (!std::filesystem::is_regular_file(info))
         throw InputError("cannot find " + info.string() + ": run genParticles first");
     d.particleInfo = Dictionary::fromFile(info);
     d.solidProperties = readRequired(caseDir / "constant" / "solidProperties", "materials and constraints");
-    d.sphSchemes = readRequired(caseDir / "system" / "sphSchemes", "kernel, artificial viscosity, integrator");
+    d.sphSchemes = readRequired(caseDir / "system" / schemes, "kernel, artificial viscosity, integrator");
     return d;
 }
 
@@ -155,9 +155,9 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
         regions.markUsed(e.keyword());
         const Dictionary& r = e.dict();
         const int index = r.get<int>("index");
-        const std::string material = r.get<std::string>("material");
-        r.markUsed("kind");
         r.markUsed("count");
+        if (r.get<std::string>("kind") != "solid") continue;  // fsiCoupled's fluid and wall regions
+        const std::string material = r.get<std::string>("material");
         if (index < 0) r.failAt("index", "negative region index");
         if (static_cast<std::size_t>(index) >= setup.regionMaterial.size()) {
             setup.regionMaterial.resize(index + 1, -1);
@@ -225,7 +225,7 @@ void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles
     auto& material = particles.intField("material").values;
     auto& constraint = particles.intField("constraint").values;
     auto& body = particles.intField("body").values;
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    for (std::size_t i = particles.kindBegin(ParticleKind::solid); i < particles.kindEnd(ParticleKind::solid); ++i) {
         const auto r = static_cast<std::size_t>(region[i]);
         if (r >= setup.regionMaterial.size() || setup.regionMaterial[r] < 0)
             throw InputError("particle " + std::to_string(particles.ids()[i]) + " has region " + std::to_string(r) +

@@ -12,6 +12,7 @@
 //                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
 //                                     neighbourSkin (m, default 0.1 h)
 #include <filesystem>
+#include <string>
 
 #include "core/dictionary/Dictionary.hpp"
 #include "solid/SolidScene.hpp"
@@ -20,7 +21,8 @@ namespace op {
 
 struct SolidCaseDictionaries {
     Dictionary particleInfo, solidProperties, sphSchemes;
-    static SolidCaseDictionaries read(const std::filesystem::path& caseDir);
+    // The schemes are system/<schemes>: sphSchemes for sphSolidFoam, solidSchemes beside the fluid's in fsiCoupled.
+    static SolidCaseDictionaries read(const std::filesystem::path& caseDir, const std::string& schemes = "sphSchemes");
     void checkUnused() const;
 };
 
@@ -36,7 +38,8 @@ struct SolidCaseSetup {
 template <int Dim>
 SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts);
 
-// Sets the int fields "material", "constraint" and "body" of particles read from a time folder (int field "region").
+// Sets the int fields "material", "constraint" and "body" of the solid particles read from a time folder (int field
+// "region"); regions of other kinds are not the solid's.
 template <int Dim>
 void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles);
 

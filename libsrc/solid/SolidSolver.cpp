@@ -531,7 +531,41 @@ void SolidSolver<Dim>::computeAcceleration() {
             a(i, d) = 0;  // the constraint holds the velocity; a kick must not move it
         }
     }
+    addLoads();
     accelerationValid_ = true;
+}
+
+// Gravity and the external loads on the free particles (the constrained ones keep a = 0; their reaction is the
+// rest of the body's force alone).
+template <int Dim>
+void SolidSolver<Dim>::addLoads() {
+    auto& p = scene_.particles;
+    const Field* load = p.findField("externalForce");
+    const Vec<Dim> g = scene_.gravity;
+    if (!load && g.isZero()) return;
+    Field& a = p.field("acceleration");
+    const Field& m = p.field("mass");
+    const auto& constraint = p.intField("constraint").values;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        if (constraint[i] >= 0) continue;
+        for (int d = 0; d < Dim; ++d) a(i, d) += g[d] + (load ? (*load)(i, d) / m(i) : 0.0);
+    }
+}
+
+template <int Dim>
+void SolidSolver<Dim>::setExternalForce(std::size_t i, const Vec<Dim>& force) {
+    auto& p = scene_.particles;
+    if (!p.findField("externalForce")) p.addField("externalForce", FieldType::vector);
+    Field& load = p.field("externalForce");
+    if (accelerationValid_ && p.intField("constraint").values[i] < 0) {
+        Field& a = p.field("acceleration");
+        const double m = p.field("mass")(i);
+        for (int d = 0; d < Dim; ++d) a(i, d) += (force[d] - load(i, d)) / m;
+    }
+    for (int d = 0; d < Dim; ++d) load(i, d) = force[d];
 }
 
 template <int Dim>
@@ -557,6 +591,22 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
     }
     for (const std::size_t i : constrained_)
         external -= (w ? (*w)(i) : 1.0) * vecAt<Dim>(reaction, i).dot(vecAt<Dim>(u, i));
+    // The loads' power on the free particles.
+    const Field* load = p.findField("externalForce");
+    const Vec<Dim> g = scene_.gravity;
+    if (load || !g.isZero()) {
+        const auto& constraint = p.intField("constraint").values;
+        double loadPower = 0;
+#pragma omp parallel for schedule(static) reduction(+ : loadPower)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+            const auto i = static_cast<std::size_t>(ii);
+            if (constraint[i] >= 0) continue;
+            Vec<Dim> f = m(i) * g;
+            if (load) f += vecAt<Dim>(*load, i);
+            loadPower += (w ? (*w)(i) : 1.0) * f.dot(vecAt<Dim>(u, i));
+        }
+        external += loadPower;
+    }
     auto& e = scene_.energy;
     e.viscous -= weight * viscous;
     e.contact -= weight * contactPower;

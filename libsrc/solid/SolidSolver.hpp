@@ -42,6 +42,10 @@ public:
     std::size_t neighbourListBuilds() const { return builds_; }
     // Cell sort and a new Verlet list (also after the particles were changed from outside).
     void sortParticles();
+    // Sets particle i's load (field externalForce, added if missing) and the stored acceleration with it, so the
+    // next kick already applies the new load: over a coupled step the solid then receives exactly the impulse the
+    // loads are held for.
+    void setExternalForce(std::size_t i, const Vec<Dim>& force);
 
     // The time loop's interface (functionObjects/SphTimeLoop.hpp): a step starts at t0; a write sorts the particles
     // and builds a new list first, as a restart from the written folder does, so the two continue alike.
@@ -60,6 +64,7 @@ private:
     void computeAcceleration();
     template <bool Periodic>
     void addContactForces();
+    void addLoads();
     void accumulateWork(double weight);
     void updateStressAndDensity(double dt);
     void applyConstraints(double t);

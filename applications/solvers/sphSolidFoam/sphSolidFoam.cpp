@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "core/app/CommandLine.hpp"
+#include "core/Error.hpp"
 #include "core/app/Log.hpp"
 #include "core/time/Time.hpp"
 #include "functionObjects/SphTimeLoop.hpp"
@@ -26,6 +27,10 @@ int solve(const op::CommandLine& cmd) {
 
     std::cout << "Reading the particles of time " << time.startTimeName() << "\n";
     setup.scene.particles = op::readCaseState<Dim>(cmd.caseDir(), time.startTimeName());
+    const auto& ps = setup.scene.particles;
+    if (ps.size() != ps.count(op::ParticleKind::solid))
+        throw op::InputError("sphSolidFoam steps solid particles only; the start folder " + time.startTimeName() +
+                             " also holds fluid, wall or rigid particles (a fluid-structure case runs in fsiCoupled)");
     op::assignRegions(setup, setup.scene.particles);
     const bool restart = std::filesystem::exists(cmd.caseDir() / time.startTimeName() / "uniform" / "time");
     op::SolidSolver<Dim> solver(std::move(setup.scene), restart);

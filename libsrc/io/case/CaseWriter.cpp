@@ -1,5 +1,7 @@
 #include "io/case/CaseWriter.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -51,6 +53,23 @@ template <int Dim>
 void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValue, const ParticleSet<Dim>& particles,
                                   const std::string& uniformTime, bool replaceFolder,
                                   const std::map<std::string, std::string>& uniformFiles) {
+    writeFolder(folderName, timeValue, std::vector<const ParticleSet<Dim>*>{&particles}, uniformTime, replaceFolder,
+                uniformFiles);
+}
+
+template <int Dim>
+void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValue,
+                                  const std::vector<const ParticleSet<Dim>*>& sets, const std::string& uniformTime,
+                                  bool replaceFolder, const std::map<std::string, std::string>& uniformFiles) {
+    // Which set holds each kind.
+    std::array<const ParticleSet<Dim>*, nParticleKinds> holder{};
+    for (const ParticleSet<Dim>* set : sets)
+        for (int k = 0; k < nParticleKinds; ++k) {
+            if (set->count(static_cast<ParticleKind>(k)) == 0) continue;
+            if (holder[static_cast<std::size_t>(k)])
+                throw FatalError(std::string("internal: two particle sets hold kind ") + particleKindNames[k]);
+            holder[static_cast<std::size_t>(k)] = set;
+        }
     std::optional<AtomicDirectory> folder;
     std::filesystem::path dir = caseDir_ / folderName;
     if (replaceFolder) {
@@ -61,13 +80,14 @@ void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValu
     }
     for (int k = 0; k < nParticleKinds; ++k) {
         const auto kind = static_cast<ParticleKind>(k);
-        if (particles.count(kind) == 0) continue;
+        const ParticleSet<Dim>* particles = holder[static_cast<std::size_t>(k)];
+        if (!particles) continue;
         VtpWriteOptions options;
         options.format = format_;
         options.time = timeValue;
-        options.begin = particles.kindBegin(kind);
-        options.end = particles.kindEnd(kind);
-        writeVtp(dir / (std::string(kindName(kind)) + ".vtp"), particles, options);
+        options.begin = particles->kindBegin(kind);
+        options.end = particles->kindEnd(kind);
+        writeVtp(dir / (std::string(kindName(kind)) + ".vtp"), *particles, options);
     }
     if (!uniformTime.empty()) {
         std::filesystem::create_directories(dir / "uniform");
@@ -80,7 +100,7 @@ void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValu
     if (folder) folder->commit();
     for (int k = 0; k < nParticleKinds; ++k) {
         const auto kind = static_cast<ParticleKind>(k);
-        if (particles.count(kind) == 0) continue;
+        if (!holder[static_cast<std::size_t>(k)]) continue;
         SeriesFile& s = series(kind);
         s.addEntry(folderName + "/" + kindName(kind) + ".vtp", timeValue);
         s.write();
@@ -90,9 +110,16 @@ void CaseWriter<Dim>::writeFolder(const std::string& folderName, double timeValu
 template <int Dim>
 void CaseWriter<Dim>::write(const Time& time, const ParticleSet<Dim>& particles,
                             const std::map<std::string, std::string>& uniformFiles) {
-    if (!particles.kindsSorted()) throw FatalError("internal: particles must be sorted by kind before writing");
+    write(time, std::vector<const ParticleSet<Dim>*>{&particles}, uniformFiles);
+}
+
+template <int Dim>
+void CaseWriter<Dim>::write(const Time& time, const std::vector<const ParticleSet<Dim>*>& sets,
+                            const std::map<std::string, std::string>& uniformFiles) {
+    for (const ParticleSet<Dim>* set : sets)
+        if (!set->kindsSorted()) throw FatalError("internal: particles must be sorted by kind before writing");
     const std::string name = time.timeName();
-    writeFolder(name, time.value(), particles, time.restartDictionary(), true, uniformFiles);
+    writeFolder(name, time.value(), sets, time.restartDictionary(), true, uniformFiles);
     written_.push_back(name);
     purge();
 }
@@ -111,11 +138,14 @@ void CaseWriter<Dim>::purge() {
 }
 
 template <int Dim>
-ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::string& folderName) {
+ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::string& folderName,
+                               const std::vector<ParticleKind>& kinds) {
     const auto folder = caseDir / folderName;
     ParticleSet<Dim> set;
     bool any = false;
     for (int k = 0; k < nParticleKinds; ++k) {
+        if (!kinds.empty() && std::find(kinds.begin(), kinds.end(), static_cast<ParticleKind>(k)) == kinds.end())
+            continue;
         const auto file = folder / (std::string(particleKindNames[k]) + ".vtp");
         if (!std::filesystem::is_regular_file(file)) continue;
         VtpReadOptions options;
@@ -124,16 +154,22 @@ ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::
         readVtp(file, set, options);
         any = true;
     }
-    if (!any)
-        throw InputError("no particle files (fluid.vtp, wall.vtp, solid.vtp, rigid.vtp) in " + folder.string() +
-                         "; run genParticles first");
+    if (!any) {
+        std::string names;
+        for (int k = 0; k < nParticleKinds; ++k)
+            if (kinds.empty() || std::find(kinds.begin(), kinds.end(), static_cast<ParticleKind>(k)) != kinds.end())
+                names += std::string(names.empty() ? "" : ", ") + particleKindNames[k] + ".vtp";
+        throw InputError("no particle files (" + names + ") in " + folder.string() + "; run genParticles first");
+    }
     set.sortByKind();
     return set;
 }
 
 template class CaseWriter<2>;
 template class CaseWriter<3>;
-template ParticleSet<2> readCaseState<2>(const std::filesystem::path&, const std::string&);
-template ParticleSet<3> readCaseState<3>(const std::filesystem::path&, const std::string&);
+template ParticleSet<2> readCaseState<2>(const std::filesystem::path&, const std::string&,
+                                         const std::vector<ParticleKind>&);
+template ParticleSet<3> readCaseState<3>(const std::filesystem::path&, const std::string&,
+                                         const std::vector<ParticleKind>&);
 
 }  // namespace op

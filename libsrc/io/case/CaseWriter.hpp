@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/time/Time.hpp"
 #include "io/series/SeriesFile.hpp"
@@ -27,6 +28,10 @@ public:
     // (a solver's other state, e.g. its floating bodies) inside the same atomic folder.
     void write(const Time& time, const ParticleSet<Dim>& particles,
                const std::map<std::string, std::string>& uniformFiles = {});
+    // The same for a solver that keeps its kinds in separate sets (fsiCoupled: fluid and walls, solid); no kind may
+    // be in two of them.
+    void write(const Time& time, const std::vector<const ParticleSet<Dim>*>& sets,
+               const std::map<std::string, std::string>& uniformFiles = {});
 
     // Writes the particle files of a state folder and adds them to the series. With replaceFolder the folder is
     // built under a temporary name and swapped in whole (time folders); without, only its particle files are
@@ -34,6 +39,9 @@ public:
     void writeFolder(const std::string& folderName, double timeValue, const ParticleSet<Dim>& particles,
                      const std::string& uniformTime = "", bool replaceFolder = true,
                      const std::map<std::string, std::string>& uniformFiles = {});
+    void writeFolder(const std::string& folderName, double timeValue, const std::vector<const ParticleSet<Dim>*>& sets,
+                     const std::string& uniformTime, bool replaceFolder,
+                     const std::map<std::string, std::string>& uniformFiles);
 
     const std::filesystem::path& caseDir() const { return caseDir_; }
 
@@ -50,10 +58,11 @@ private:
     std::deque<std::string> written_;
 };
 
-// The state of folder <case>/<folderName>: every <kind>.vtp in it, sorted by kind. Throws InputError when the folder
-// holds no particle file, naming the folder.
+// The state of folder <case>/<folderName>: every <kind>.vtp in it (or only those of `kinds`, if given), sorted by
+// kind. Throws InputError when the folder holds no particle file, naming the folder.
 template <int Dim>
-ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::string& folderName);
+ParticleSet<Dim> readCaseState(const std::filesystem::path& caseDir, const std::string& folderName,
+                               const std::vector<ParticleKind>& kinds = {});
 
 extern template class CaseWriter<2>;
 extern template class CaseWriter<3>;

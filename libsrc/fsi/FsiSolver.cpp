@@ -1,0 +1,119 @@
+#include "fsi/FsiSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "core/Error.hpp"
+
+namespace op {
+
+CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<std::string>& bodyNames) {
+    CouplingSettings s;
+    s.wettedBodies = dict.getOrDefault<std::vector<std::string>>("wettedBodies", bodyNames);
+    for (const auto& b : s.wettedBodies)
+        if (std::find(bodyNames.begin(), bodyNames.end(), b) == bodyNames.end()) {
+            std::string valid;
+            for (const auto& n : bodyNames) valid += (valid.empty() ? "" : " ") + n;
+            dict.failAt("wettedBodies", "no solid body '" + b + "'; bodies: " + valid);
+        }
+    if (s.wettedBodies.empty()) dict.failAt("wettedBodies", "list at least one body: the fluid sees nothing else");
+    const Entry* n = dict.findEntry("subSteps");
+    if (n && !n->startsWithWord("auto"))
+        s.subSteps = dict.get<int>("subSteps", between(1, 100000));
+    else if (n)
+        dict.markUsed("subSteps");
+    s.solidCourant = dict.getOrDefault<double>("solidCourant", 0.5, between(1e-3, 1));
+    return s;
+}
+
+template <int Dim>
+FsiSolver<Dim>::FsiSolver(std::unique_ptr<DeltaSphSolver<Dim>> fluid, std::unique_ptr<SolidSolver<Dim>> solid,
+                          const CouplingSettings& settings)
+    : fluid_(std::move(fluid)), solid_(std::move(solid)), settings_(settings) {
+    if (fluid_->structure().empty())
+        throw InputError("constant/couplingProperties: the wetted bodies have no particles; the fluid would see no "
+                         "structure");
+}
+
+template <int Dim>
+std::vector<std::size_t> FsiSolver<Dim>::wettedParticles(const SolidScene<Dim>& solid,
+                                                         const CouplingSettings& settings) {
+    const auto& body = solid.particles.intField("body").values;
+    std::vector<std::size_t> wetted;
+    for (std::size_t i = 0; i < solid.particles.size(); ++i) {
+        const std::string& name = solid.bodyNames.at(static_cast<std::size_t>(body[i]));
+        if (std::find(settings.wettedBodies.begin(), settings.wettedBodies.end(), name) != settings.wettedBodies.end())
+            wetted.push_back(i);
+    }
+    return wetted;
+}
+
+template <int Dim>
+int FsiSolver<Dim>::subStepsFor(double dt) const {
+    const double solidStable = solid_->stableDeltaT(settings_.solidCourant);
+    if (settings_.subSteps == 0) return std::max(1, static_cast<int>(std::ceil(dt / solidStable * (1 - 1e-12))));
+    // A fixed count that makes the solid's step unstable would only diverge later, with a less clear message.
+    if (dt / settings_.subSteps > solid_->stableDeltaT(1.0)) {
+        std::ostringstream os;
+        os << "constant/couplingProperties: subSteps " << settings_.subSteps << " gives solid steps of "
+           << dt / settings_.subSteps << " s, above the solid's stable step " << solid_->stableDeltaT(1.0)
+           << " s (Courant 1); use subSteps auto or at least " << std::ceil(dt / solid_->stableDeltaT(1.0));
+        throw FatalError(os.str());
+    }
+    return settings_.subSteps;
+}
+
+template <int Dim>
+void FsiSolver<Dim>::advance(double dt, double t0, double t1) {
+    auto& solidParticles = solid_->scene().particles;
+    fluid_->structure().start(solidParticles, t0);
+    fluid_->advance(dt, t0, t1);
+    const StructureWalls<Dim>& images = fluid_->structure();
+    for (std::size_t i = 0; i < solidParticles.size(); ++i)
+        solid_->setExternalForce(i, images.force(solidParticles.ids()[i]));
+    const int n = subStepsFor(dt);
+    const double h = dt / n;
+    for (int k = 0; k < n; ++k) solid_->step(h, t0 + k * h);
+    fluid_->structure().finish(solidParticles, t1);
+    fluid_->placeStructure(t1);
+    ++steps_;
+    solidSteps_ += n;
+    mostSubSteps_ = std::max(mostSubSteps_, n);
+}
+
+template <int Dim>
+std::map<std::string, std::string> FsiSolver<Dim>::prepareWrite(const std::string& timeName) {
+    auto uniform = fluid_->prepareWrite(timeName);
+    for (auto& [name, text] : solid_->prepareWrite(timeName)) uniform[name] = text;
+    return uniform;
+}
+
+template <int Dim>
+void FsiSolver<Dim>::describe(std::ostream& os) const {
+    fluid_->describe(os);
+    solid_->describe(os);
+    const double dtFluid = fluid_->stableDeltaT(0.2), dtSolid = solid_->stableDeltaT(settings_.solidCourant);
+    os << "Coupling: " << fluid_->structure().size() << " wetted solid particles (bodies";
+    for (const auto& b : settings_.wettedBodies) os << " " << b;
+    os << ") are moving walls for the fluid; the fluid's force on each is its load; the solid sub-steps "
+       << (settings_.subSteps == 0 ? "auto (solidCourant " + std::to_string(settings_.solidCourant) + ")"
+                                   : std::to_string(settings_.subSteps) + " times")
+       << " per fluid step: stable steps at the start fluid " << dtFluid << " s (maxCo 0.2), solid " << dtSolid
+       << " s, ratio " << dtFluid / dtSolid << "\n";
+}
+
+template <int Dim>
+std::string FsiSolver<Dim>::throughputDetail(double particleStepsPerSecond) const {
+    std::ostringstream s;
+    s << fluid_->throughputDetail(particleStepsPerSecond) << "; solid steps per fluid step: mean "
+      << (steps_ > 0 ? static_cast<double>(solidSteps_) / static_cast<double>(steps_) : 0.0) << ", most "
+      << mostSubSteps_;
+    return s.str();
+}
+
+template class FsiSolver<2>;
+template class FsiSolver<3>;
+
+}  // namespace op

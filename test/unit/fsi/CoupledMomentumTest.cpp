@@ -1,0 +1,147 @@
+// The fluid-structure coupling on its own: a block of water thrown at a free elastic block (2D plane strain), no
+// walls. What the fluid loses the structure gains: the total linear momentum stays to round-off (with gravity it
+// grows by exactly (M_fluid + M_solid) g t), and the structure does get pushed. The solid's sub-steps converge to
+// the run in which both take the solid's step.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fsi/FsiSolver.hpp"
+#include "solid/constitutive/LinearElastic.hpp"
+
+using namespace op;
+
+namespace {
+
+constexpr double dx = 0.01, speed = 1.0, rhoSolid = 2000.0;
+
+struct Totals {
+    Vec<2> fluid = Vec<2>::Zero(), solid = Vec<2>::Zero();
+    double fluidMass = 0, solidMass = 0;
+};
+
+template <class Set>
+void addMomentum(const Set& p, std::size_t b, std::size_t e, Vec<2>& P, double& M) {
+    const Field& m = p.field("mass");
+    const Field& u = p.field("velocity");
+    for (std::size_t i = b; i < e; ++i) {
+        M += m(i);
+        for (int d = 0; d < 2; ++d) P[d] += m(i) * u(i, d);
+    }
+}
+
+Totals totals(const FsiSolver<2>& s) {
+    Totals t;
+    const auto& fs = s.fluid().scene();
+    addMomentum(fs.particles, fs.fluidBegin(), fs.fluidEnd(), t.fluid, t.fluidMass);
+    const auto& sp = s.solid().scene().particles;
+    addMomentum(sp, 0, sp.size(), t.solid, t.solidMass);
+    return t;
+}
+
+FsiSolver<2> waterOnBlock(const Vec<2>& gravity) {
+    // The solid: a 6 x 20 block of a soft elastic material (P-wave speed 260 m/s: a few sub-steps per fluid step).
+    SolidScene<2> solid;
+    solid.numerics = {"cubicSpline", dx, 1.2 * dx, 1.0, 0.0, SolidIntegrator::symplectic, false};
+    solid.materials.push_back(
+        {"block", rhoSolid, std::make_shared<LinearElastic>(ElasticConstants::fromYoungAndShear(1e8, 1e8 / 2.6))});
+    solid.gravity = gravity;
+    std::int64_t id = 0;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 20; ++j)
+            solid.particles.append(Vec<2>(0.21 + (i + 0.5) * dx, (j + 0.5) * dx), ParticleKind::solid, id++);
+    solid.particles.addField("volume", FieldType::scalar, dx * dx);
+    solid.particles.addField("velocity", FieldType::vector);
+    solid.particles.addIntField("material", 0);
+    solid.particles.addIntField("region", 0);
+    auto solidSolver = std::make_unique<SolidSolver<2>>(std::move(solid));
+
+    // The fluid: a 20 x 20 block moving at 1 m/s towards it, two spacings away.
+    FluidScene<2> fluid;
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j) fluid.particles.append(Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), ParticleKind::fluid, id++);
+    fluid.particles.addField("velocity", FieldType::vector);
+    for (std::size_t i = 0; i < fluid.particles.size(); ++i) fluid.particles.field("velocity")(i, 0) = speed;
+    fluid.gravity = gravity;
+    auto& p = fluid.parameters;
+    p.rho0 = 1000;
+    p.c0 = 20;
+    p.dx = dx;
+    p.kernel = "renormalisedGaussian";
+    p.h = 1.33 * dx;
+    p.supportRadius = 3 * p.h;
+    p.alpha = 0.02;
+    p.delta = 0.1;
+    p.eos.rho0 = p.rho0;
+    p.eos.c0 = p.c0;
+    CouplingSettings coupling;
+    coupling.wettedBodies = {"solid"};
+    StructureWalls<2>::addImages(fluid.particles, solidSolver->scene().particles,
+                                 FsiSolver<2>::wettedParticles(solidSolver->scene(), coupling));
+    StructureWalls<2> images(fluid.particles, solidSolver->scene().particles, 0.0);
+    FluidNumerics numerics;
+    numerics.hasDomain = true;
+    numerics.domainMin = {-0.5, -0.5, 0};
+    numerics.domainMax = {1.0, 0.7, 0};
+    auto fluidSolver = std::make_unique<DeltaSphSolver<2>>(std::move(fluid), numerics, false, 0.0, WallMotion<2>{},
+                                                           FloatingBodies<2>{}, std::move(images));
+    return FsiSolver<2>(std::move(fluidSolver), std::move(solidSolver), coupling);
+}
+
+// Runs to tEnd with fluid steps of dt (0: the fluid's stable step at maxCo 0.2); the solid's x momentum at the end.
+double solidMomentumAt(double tEnd, double dt) {
+    FsiSolver<2> s = waterOnBlock(Vec<2>::Zero());
+    double t = 0;
+    while (t < tEnd - 1e-12) {
+        const double step = std::min(dt > 0 ? dt : s.stableDeltaT(0.2), tEnd - t);
+        s.advance(step, t, t + step);
+        t += step;
+    }
+    return totals(s).solid[0];
+}
+
+}  // namespace
+
+TEST_CASE("water thrown at a free elastic block keeps the total momentum to round-off", "[fsi]") {
+    for (const Vec<2>& g : {Vec<2>(0, 0), Vec<2>(0, -9.81)}) {
+        FsiSolver<2> s = waterOnBlock(g);
+        const Totals t0 = totals(s);
+        const double P0 = t0.fluid.norm();
+        double t = 0;
+        int steps = 0;
+        while (t < 0.02) {
+            const double dt = s.stableDeltaT(0.2);
+            s.advance(dt, t, t + dt);
+            t += dt;
+            ++steps;
+        }
+        const Totals t1 = totals(s);
+        const Vec<2> change = (t1.fluid + t1.solid) - (t0.fluid + t0.solid);
+        const Vec<2> expected = (t0.fluidMass + t0.solidMass) * g * t;
+        INFO("g = " << g.transpose() << ", " << steps << " steps to t = " << t << " s, solid steps per fluid step "
+                    << s.subStepsFor(s.stableDeltaT(0.2)) << "; fluid P " << t1.fluid.transpose() << ", solid P "
+                    << t1.solid.transpose() << "; change " << change.transpose() << " against " << expected.transpose());
+        CHECK(s.subStepsFor(s.stableDeltaT(0.2)) > 1);
+        CHECK((change - expected).norm() < 1e-12 * P0);
+        CHECK(t1.solid[0] > 0.02 * P0);  // the water did push the block
+    }
+}
+
+// The sub-stepped coupling (fluid step dt, solid steps dt/n) against the common-step run (both at the solid's step),
+// at two fluid steps: the difference falls with the fluid step, at least as fast as first order.
+TEST_CASE("the solid's sub-steps converge to the common-step run", "[fsi]") {
+    const double tEnd = 0.015;
+    FsiSolver<2> probe = waterOnBlock(Vec<2>::Zero());
+    const double dtFluid = probe.stableDeltaT(0.2);
+    const int n = probe.subStepsFor(dtFluid);
+    const double dtCommon = dtFluid / n;
+    const double common = solidMomentumAt(tEnd, dtCommon);
+    const double coarse = solidMomentumAt(tEnd, dtFluid);
+    const double fine = solidMomentumAt(tEnd, 0.5 * dtFluid);
+    const double eCoarse = std::abs(coarse - common) / std::abs(common), eFine = std::abs(fine - common) / std::abs(common);
+    INFO("solid momentum at " << tEnd << " s: common step " << common << " (dt " << dtCommon << "), fluid dt "
+                              << dtFluid << " with " << n << " sub-steps " << coarse << " (" << eCoarse
+                              << "), half that " << fine << " (" << eFine << ")");
+    CHECK(n > 2);
+    CHECK(eCoarse < 0.05);
+    CHECK(eFine < eCoarse / 1.8);
+}
