@@ -19,11 +19,9 @@ CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<
             dict.failAt("wettedBodies", "no solid body '" + b + "'; bodies: " + valid);
         }
     if (s.wettedBodies.empty()) dict.failAt("wettedBodies", "list at least one body: the fluid sees nothing else");
+    dict.markUsed("subSteps");  // a key read here, given or not (for the nearest-key hint)
     const Entry* n = dict.findEntry("subSteps");
-    if (n && !n->startsWithWord("auto"))
-        s.subSteps = dict.get<int>("subSteps", between(1, 100000));
-    else if (n)
-        dict.markUsed("subSteps");
+    if (n && !n->startsWithWord("auto")) s.subSteps = dict.get<int>("subSteps", between(1, 100000));
     s.solidCourant = dict.getOrDefault<double>("solidCourant", 0.5, between(1e-3, 1));
     return s;
 }

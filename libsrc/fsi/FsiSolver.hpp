@@ -51,6 +51,7 @@ public:
     double stableDeltaT(double maxCo) const { return fluid_->stableDeltaT(maxCo); }
     void advance(double dt, double t0, double t1);
     const FluidScene<Dim>& scene() const { return fluid_->scene(); }
+    const SolidScene<Dim>& solidScene() const { return solid_->scene(); }
     std::size_t particleCount() const { return fluid_->particleCount() + solid_->particleCount(); }
     StepStatistics statistics(double dt) const { return fluid_->statistics(dt); }
     std::map<std::string, std::string> prepareWrite(const std::string& timeName);

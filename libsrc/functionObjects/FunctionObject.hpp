@@ -70,8 +70,9 @@ using FunctionObjectRegistry = Registry<FunctionObject<State>, const std::string
 template <class State>
 class FunctionObjectList {
 public:
-    FunctionObjectList(const Time& time, bool enabled) {
-        const Dictionary& functions = time.functions();
+    FunctionObjectList(const Time& time, bool enabled) : FunctionObjectList(time, time.functions(), enabled) {}
+    // From another list of controlDict (fsiCoupled's solidFunctions).
+    FunctionObjectList(const Time& time, const Dictionary& functions, bool enabled) {
         for (const auto& entry : functions.entries()) {
             if (!entry.isDict()) functions.failAt(entry.keyword(), "each function object is a dictionary { type ...; }");
             functions.markUsed(entry.keyword());

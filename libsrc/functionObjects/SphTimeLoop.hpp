@@ -17,6 +17,8 @@
 // and optionally
 //   StepStatistics statistics(double dt) const;          // courantMean, courantMax: printed each step
 //   std::string throughputDetail(double particleStepsPerSecond) const;   // appended to the throughput line
+//   const SolidScene& solidScene() const;                                // the solid's, for controlDict's
+//                                                                        // solidFunctions (fsiCoupled)
 //   std::vector<const ParticleSet<Dim>*> writtenSets() const;            // the sets written, when the solver keeps
 //                                                                        // more than the scene's (fsiCoupled)
 #include <iostream>
@@ -24,6 +26,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/Error.hpp"
 #include "core/app/CommandLine.hpp"
 #include "core/app/Log.hpp"
 #include "core/time/Time.hpp"
@@ -37,6 +40,18 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
     using Scene = std::remove_cvref_t<decltype(solver.scene())>;
     solver.describe(std::cout);
     FunctionObjectList<Scene> functions(time, cmd.functionObjects());
+    // A solver with a solid beside its fluid (fsiCoupled) runs controlDict's solidFunctions on the solid's scene.
+    auto solidFunctions = [&] {
+        if constexpr (requires { solver.solidScene(); }) {
+            using SolidSceneType = std::remove_cvref_t<decltype(solver.solidScene())>;
+            return FunctionObjectList<SolidSceneType>(time, time.functions("solidFunctions"), cmd.functionObjects());
+        } else {
+            if (!time.functions("solidFunctions").entries().empty())
+                throw InputError("system/controlDict: solidFunctions: this solver has no solid beside its fluid; "
+                                 "put its function objects in functions { }");
+            return 0;
+        }
+    }();
     const auto& controls = time.controls();
     std::cout << "Time step limits at the start: stable dt " << solver.stableDeltaT(controls.maxCo) << " s"
               << (controls.adjustTimeStep ? " (adjustable, maxCo " : " (fixed deltaT ")
@@ -47,6 +62,7 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
     }
     CaseWriter<Dim> writer(time);
     functions.start(time, solver.scene());
+    if constexpr (requires { solver.solidScene(); }) solidFunctions.start(time, solver.solidScene());
 
     std::cout << "\nStarting time loop\n\n";
     RunMonitor monitor(std::cout, time.startTime(), time.endTime());
@@ -61,6 +77,7 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
             monitor.courant(s.courantMean, s.courantMax);
         }
         functions.step(time, solver.scene());
+        if constexpr (requires { solver.solidScene(); }) solidFunctions.step(time, solver.solidScene());
         if (time.writeTime()) {
             const auto uniform = solver.prepareWrite(time.timeName());
             if constexpr (requires { solver.writtenSets(); })

@@ -2,7 +2,7 @@
 # in the build tree, then its validate step, which fails the test when the result is outside its tolerance.
 file(GLOB tutorial_allruns CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tutorials/*/*/Allrun)
 set(app_dirs "")
-foreach(app genParticles opDictionary waveComponents deltaSphFluid sphSolidFoam vortexPlate)
+foreach(app genParticles opDictionary waveComponents deltaSphFluid sphSolidFoam vortexPlate fsiCoupled)
   if(TARGET ${app})
     list(APPEND app_dirs "$<TARGET_FILE_DIR:${app}>")
   endif()
@@ -66,6 +66,14 @@ if(TARGET sphSolidFoam)
   add_test(NAME "sphSolidFoam: a restarted run continues bit for bit"
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restartSolid ${CMAKE_CURRENT_BINARY_DIR}/restartSolid)
   set_tests_properties("sphSolidFoam: a restarted run continues bit for bit" PROPERTIES LABELS "tutorial;validation"
+                       ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
+endif()
+
+# An fsiCoupled run stopped and restarted continues bit for bit (fluid, structure images, solid).
+if(TARGET fsiCoupled)
+  add_test(NAME "fsiCoupled: a restarted run continues bit for bit"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restartFsi ${CMAKE_CURRENT_BINARY_DIR}/restartFsi)
+  set_tests_properties("fsiCoupled: a restarted run continues bit for bit" PROPERTIES LABELS "tutorial;validation"
                        ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
 endif()
 

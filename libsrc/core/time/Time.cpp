@@ -59,7 +59,8 @@ TimeControls TimeControls::read(const Dictionary& d) {
     if (c.stopAt == StopAt::endTime && c.endTime < c.startTime && c.startFrom == StartFrom::startTime)
         d.failAt("endTime", "endTime " + exact(c.endTime) + " is before startTime " + exact(c.startTime));
     d.markUsed("functions");
-    d.checkUnused({"FoamFile", "functions"});
+    d.markUsed("solidFunctions");
+    d.checkUnused({"FoamFile", "functions", "solidFunctions"});
     return c;
 }
 
@@ -113,8 +114,8 @@ void Time::applyControls(const TimeControls& c) {
     cpuStart_ = cpuSeconds();
 }
 
-const Dictionary& Time::functions() const {
-    const Dictionary* f = controlDict_.subDictPtr("functions");
+const Dictionary& Time::functions(const std::string& key) const {
+    const Dictionary* f = controlDict_.subDictPtr(key);
     return f ? *f : emptyFunctions_;
 }
 

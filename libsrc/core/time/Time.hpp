@@ -47,7 +47,8 @@ struct TimeControls {
     std::string application;
 
     // Reads and validates every key; unknown keys are reported (with the nearest valid one) except inside
-    // `functions`, whose entries belong to the function objects.
+    // `functions` and `solidFunctions`, whose entries belong to the function objects (a solver without a solid
+    // beside its fluid refuses solidFunctions: functionObjects/SphTimeLoop.hpp).
     static TimeControls read(const Dictionary& controlDict);
 };
 
@@ -72,8 +73,9 @@ public:
     const std::filesystem::path& controlDictPath() const { return controlDictPath_; }
     const TimeControls& controls() const { return controls_; }
     const Dictionary& controlDict() const { return controlDict_; }
-    // The controlDict's `functions` sub-dictionary (empty if none).
-    const Dictionary& functions() const;
+    // The controlDict's `functions` sub-dictionary (empty if none), or another list of function objects by its
+    // key (fsiCoupled's `solidFunctions`, whose function objects see the solid).
+    const Dictionary& functions(const std::string& key = "functions") const;
 
     double value() const { return value_; }
     long timeIndex() const { return index_; }
