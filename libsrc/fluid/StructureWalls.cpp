@@ -95,7 +95,8 @@ void StructureWalls<Dim>::finish(const ParticleSet<Dim>& solid, double t1) {
     const double dt = t1 - t0_;
     const std::vector<Vec<Dim>> u0 = u0_;
     readSolid(solid);
-    for (std::size_t s = 0; s < ids_.size(); ++s) a0_[s] = (u0_[s] - u0[s]) / dt;
+    for (std::size_t s = 0; s < ids_.size(); ++s)
+        a0_[s] = useAcceleration_ ? Vec<Dim>((u0_[s] - u0[s]) / dt) : Vec<Dim>::Zero();
     t0_ = t1;
 }
 

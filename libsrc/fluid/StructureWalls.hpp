@@ -3,9 +3,10 @@
 // particle: the int field solidPartner holds that particle's id (-1 on every other particle of the fluid's set).
 // The fluid sees the images as Adami walls moving with the solid; over a fluid step from t0 they sit at
 //   x = x0 + tau u0 + tau^2/2 a0,  u = u0 + tau a0,  a = a0      (tau = t - t0)
-// with x0, u0 the solid particle's state at t0 and a0 its mean acceleration over the previous coupled step,
-// (u(t0) - u(t0 - dt)) / dt. The mean, not the solid's own particle acceleration: that swings with the solid's
-// elastic waves, hundreds of times within one fluid step, and would put their noise into Adami's wall pressure.
+// with x0, u0 the solid particle's state at t0 and a0 zero, or (useAcceleration) its mean acceleration over the
+// previous coupled step, (u(t0) - u(t0 - dt)) / dt. The mean, not the solid's own particle acceleration: that
+// swings with the solid's elastic waves, hundreds of times within one fluid step, and would put their noise into
+// Adami's wall pressure.
 // The images keep the solid particle's volume; their pressure and viscous velocity come from Adami's extrapolation
 // like every wall's, and the force on each is minus the sum over its fluid neighbours of m_i times the wall pair
 // term (WallPairAcceleration.hpp): what the fluid receives the structure gets back, so momentum is exchanged exactly.
@@ -41,8 +42,13 @@ public:
 
     // The solid's state at the start of a coupled step (t0): x0, u0; a0 stays.
     void start(const ParticleSet<Dim>& solid, double t0);
-    // After the solid has advanced to t1 = t0 + dt: a0 = (u(t1) - u0) / dt, then the start state moves to t1.
+    // After the solid has advanced to t1 = t0 + dt: a0 = (u(t1) - u0) / dt (or 0, see below), then the start state
+    // moves to t1.
     void finish(const ParticleSet<Dim>& solid, double t1);
+    // false: a0 = 0, so the images' wall pressure sees no acceleration and they move linearly over a step. The
+    // mean acceleration in Adami's pressure is an explicit added-mass feedback: it overshoots, and rings or
+    // diverges, once the fluid the structure moves outweighs it (a floating block of density 500).
+    void useAcceleration(bool use) { useAcceleration_ = use; }
     // Places every image at time t.
     void place(FluidFields<Dim>& f, const ParticleSet<Dim>& ps, double t) const;
     // The fluid's force on each image at the current state (its last call's is what force() returns).
@@ -74,6 +80,7 @@ private:
     std::vector<int> slotOfId_;      // solid id - idMin_ -> slot, -1 for particles without an image
     std::vector<Vec<Dim>> x0_, u0_, a0_, force_;
     double t0_ = 0;
+    bool useAcceleration_ = false;
 };
 
 template <int Dim>

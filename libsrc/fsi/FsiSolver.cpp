@@ -23,6 +23,7 @@ CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<
     const Entry* n = dict.findEntry("subSteps");
     if (n && !n->startsWithWord("auto")) s.subSteps = dict.get<int>("subSteps", between(1, 100000));
     s.solidCourant = dict.getOrDefault<double>("solidCourant", 0.5, between(1e-3, 1));
+    s.wallAcceleration = dict.getChoice("wallAcceleration", {"zero", "mean"}, "zero") == "mean";
     return s;
 }
 
@@ -30,6 +31,7 @@ template <int Dim>
 FsiSolver<Dim>::FsiSolver(std::unique_ptr<DeltaSphSolver<Dim>> fluid, std::unique_ptr<SolidSolver<Dim>> solid,
                           const CouplingSettings& settings)
     : fluid_(std::move(fluid)), solid_(std::move(solid)), settings_(settings) {
+    fluid_->structure().useAcceleration(settings_.wallAcceleration);
     if (fluid_->structure().empty())
         throw InputError("constant/couplingProperties: the wetted bodies have no particles; the fluid would see no "
                          "structure");
@@ -99,7 +101,8 @@ void FsiSolver<Dim>::describe(std::ostream& os) const {
        << (settings_.subSteps == 0 ? "auto (solidCourant " + std::to_string(settings_.solidCourant) + ")"
                                    : std::to_string(settings_.subSteps) + " times")
        << " per fluid step: stable steps at the start fluid " << dtFluid << " s (maxCo 0.2), solid " << dtSolid
-       << " s, ratio " << dtFluid / dtSolid << "\n";
+       << " s, ratio " << dtFluid / dtSolid << "; the structure's acceleration in its wall pressure: "
+       << (settings_.wallAcceleration ? "mean over the last step" : "zero") << "\n";
 }
 
 template <int Dim>

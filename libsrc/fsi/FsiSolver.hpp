@@ -29,10 +29,16 @@ namespace op {
 //                            default: every body
 //   subSteps      auto;      solid steps per fluid step: auto (from both stable steps) or a whole number >= 1
 //   solidCourant  0.5;       with auto: the solid's steps are solidCourant h / (c_p + |u|max) at most
+//   wallAcceleration zero;   the structure's acceleration in its images' Adami wall pressure: zero (the default)
+//                            or mean (its mean over the last step). mean is an explicit added-mass feedback
+//                            (StructureWalls.hpp): a floating block of density 500 rings by 0.13 m with it and
+//                            floats at its draft without it (tutorials/fsiCoupled/floatingBlock); on the gate and
+//                            the plate the two agree to 1e-4 m
 struct CouplingSettings {
     std::vector<std::string> wettedBodies;
     int subSteps = 0;  // 0: auto
     double solidCourant = 0.5;
+    bool wallAcceleration = false;  // mean (true) or zero
 };
 
 CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<std::string>& bodyNames);

@@ -23,6 +23,8 @@ TEST_CASE("coupling settings: defaults, and each wrong key named", "[fsi]") {
     CHECK(s.wettedBodies == std::vector<std::string>{"plate", "clamp"});
     CHECK(s.subSteps == 0);
     CHECK(s.solidCourant == 0.5);
+    CHECK(!s.wallAcceleration);  // zero: tutorials/fsiCoupled/floatingBlock shows why
+    CHECK(op::readCouplingSettings(op::Dictionary::fromString("wallAcceleration mean;", "c"), {"plate"}).wallAcceleration);
     CHECK(op::readCouplingSettings(op::Dictionary::fromString("subSteps 20;", "c"), {"plate"}).subSteps == 20);
     CHECK(error("wettedBodies (plate); subSteps auto; solidCourant 0.3;").empty());
     CHECK_THAT(error("wettedBodies (plat);"), Catch::Contains("wettedBodies") && Catch::Contains("plate clamp"));
@@ -31,4 +33,5 @@ TEST_CASE("coupling settings: defaults, and each wrong key named", "[fsi]") {
     CHECK_THAT(error("subSteps often;"), Catch::Contains("subSteps"));
     CHECK_THAT(error("solidCourant 2;"), Catch::Contains("solidCourant"));
     CHECK_THAT(error("subStep 10;"), Catch::Contains("subStep") && Catch::Contains("subSteps"));
+    CHECK_THAT(error("wallAcceleration full;"), Catch::Contains("wallAcceleration") && Catch::Contains("mean"));
 }
