@@ -4,17 +4,6 @@
 
 namespace op {
 
-namespace {
-
-template <int Dim>
-Vec<Dim> vectorAt(const Field& f, std::size_t i) {
-    Vec<Dim> v;
-    for (int d = 0; d < Dim; ++d) v[d] = f(i, d);
-    return v;
-}
-
-}  // namespace
-
 template <int Dim>
 StructureWalls<Dim>::StructureWalls(const ParticleSet<Dim>& fluid, const ParticleSet<Dim>& solid, double t0)
     : t0_(t0) {

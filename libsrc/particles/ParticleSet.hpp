@@ -51,6 +51,14 @@ struct Field {
     double operator()(std::size_t i, int c = 0) const { return comp[c][i]; }
 };
 
+// Particle i's value of a vector field, as a Vec.
+template <int Dim>
+Vec<Dim> vectorAt(const Field& f, std::size_t i) {
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d) v[d] = f(i, d);
+    return v;
+}
+
 // A named per-particle integer field (region index, body index ...).
 struct IntField {
     std::string name;

@@ -15,13 +15,6 @@ namespace op {
 namespace {
 
 template <int Dim>
-Vec<Dim> vecAt(const Field& f, std::size_t i) {
-    Vec<Dim> v;
-    for (int d = 0; d < Dim; ++d) v[d] = f(i, d);
-    return v;
-}
-
-template <int Dim>
 Eigen::Matrix3d embed(const Tensor<Dim>& t) {
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
     m.template topLeftCorner<Dim, Dim>() = t;
@@ -389,7 +382,7 @@ void SolidSolver<Dim>::addContactForces() {
         const auto i = static_cast<std::size_t>(ii);
         if (contactStart_[i] == contactStart_[i + 1]) continue;
         const Vec<Dim> xi = position(i);
-        const Vec<Dim> ui = vecAt<Dim>(u, i);
+        const Vec<Dim> ui = vectorAt<Dim>(u, i);
         const double Mi = scene_.materials[static_cast<std::size_t>(material[i])].model->elastic().pWaveModulus();
         Vec<Dim> f = Vec<Dim>::Zero();
         for (std::uint32_t q = contactStart_[i]; q < contactStart_[i + 1]; ++q) {
@@ -402,7 +395,7 @@ void SolidSolver<Dim>::addContactForces() {
             const double Mj = scene_.materials[static_cast<std::size_t>(material[j])].model->elastic().pWaveModulus();
             const double k = c.stiffnessFactor * 2.0 * Mi * Mj / (Mi + Mj) * area;
             const double mEff = m(i) * m(j) / (m(i) + m(j));
-            const Vec<Dim> vij = ui - vecAt<Dim>(u, j);
+            const Vec<Dim> vij = ui - vectorAt<Dim>(u, j);
             const double vn = vij.dot(normal);
             // Spring-dashpot that only pushes.
             const double fn = std::max(0.0, k * (d - r) - 2.0 * c.dampingRatio * std::sqrt(k * mEff) * vn);
@@ -525,7 +518,7 @@ void SolidSolver<Dim>::computeAcceleration() {
     }
     // The reaction on constrained particles (the force the rest exerts on them).
     for (const std::size_t i : constrained_) {
-        Vec<Dim> ai = vecAt<Dim>(a, i);
+        Vec<Dim> ai = vectorAt<Dim>(a, i);
         for (int d = 0; d < Dim; ++d) {
             reaction(i, d) = m(i) * ai[d];
             a(i, d) = 0;  // the constraint holds the velocity; a kick must not move it
@@ -584,13 +577,13 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
 #pragma omp parallel for schedule(static) reduction(+ : viscous, contactPower)
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = static_cast<std::size_t>(ii);
-        const Vec<Dim> ui = vecAt<Dim>(u, i);
+        const Vec<Dim> ui = vectorAt<Dim>(u, i);
         const double mw = m(i) * (w ? (*w)(i) : 1.0);
         viscous += mw * aVisc_[i].dot(ui);
         if (contact) contactPower += mw * aContact_[i].dot(ui);
     }
     for (const std::size_t i : constrained_)
-        external -= (w ? (*w)(i) : 1.0) * vecAt<Dim>(reaction, i).dot(vecAt<Dim>(u, i));
+        external -= (w ? (*w)(i) : 1.0) * vectorAt<Dim>(reaction, i).dot(vectorAt<Dim>(u, i));
     // The loads' power on the free particles.
     const Field* load = p.findField("externalForce");
     const Vec<Dim> g = scene_.gravity;
@@ -602,8 +595,8 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
             const auto i = static_cast<std::size_t>(ii);
             if (constraint[i] >= 0) continue;
             Vec<Dim> f = m(i) * g;
-            if (load) f += vecAt<Dim>(*load, i);
-            loadPower += (w ? (*w)(i) : 1.0) * f.dot(vecAt<Dim>(u, i));
+            if (load) f += vectorAt<Dim>(*load, i);
+            loadPower += (w ? (*w)(i) : 1.0) * f.dot(vectorAt<Dim>(u, i));
         }
         external += loadPower;
     }
@@ -665,7 +658,7 @@ void SolidSolver<Dim>::applyConstraints(double t) {
     double kineticChange = 0;
     for (const std::size_t i : constrained_) {
         const Vec<Dim> ui = constraint[i] == 0 ? Vec<Dim>::Zero() : v[static_cast<std::size_t>(constraint[i] - 1)];
-        kineticChange += 0.5 * m(i) * (w ? (*w)(i) : 1.0) * (ui.squaredNorm() - vecAt<Dim>(u, i).squaredNorm());
+        kineticChange += 0.5 * m(i) * (w ? (*w)(i) : 1.0) * (ui.squaredNorm() - vectorAt<Dim>(u, i).squaredNorm());
         for (int d = 0; d < Dim; ++d) {
             u(i, d) = ui[d];
             a(i, d) = 0;
@@ -788,7 +781,7 @@ double SolidSolver<Dim>::stableDeltaT(double courant) const {
     for (std::size_t i = 0; i < p.size(); ++i) {
         const auto& mat = scene_.materials[static_cast<std::size_t>(material[i])];
         cMax = std::max(cMax, std::sqrt(mat.model->elastic().pWaveModulus() / rho(i)));
-        uMax = std::max(uMax, vecAt<Dim>(u, i).norm());
+        uMax = std::max(uMax, vectorAt<Dim>(u, i).norm());
     }
     return courant * scene_.numerics.h / (cMax + uMax);
 }
