@@ -32,8 +32,8 @@ namespace op {
 //   wallAcceleration zero;   the structure's acceleration in its images' Adami wall pressure: zero (the default)
 //                            or mean (its mean over the last step). mean is an explicit added-mass feedback
 //                            (StructureWalls.hpp): a floating block of density 500 rings by 0.13 m with it and
-//                            floats at its draft without it (tutorials/fsiCoupled/floatingBlock); on the gate and
-//                            the plate the two agree to 1e-4 m
+//                            floats at its draft without it (tutorials/fsiCoupled/floatingBlock); a structure
+//                            heavier than the fluid it moves rings less with it (hydrostaticPlate selects it)
 struct CouplingSettings {
     std::vector<std::string> wettedBodies;
     int subSteps = 0;  // 0: auto
