@@ -10,7 +10,7 @@
 //   externalForce:   optional, a load on each particle [N per particle; N/m in 2D] held between setExternalForce
 //                    calls (fsiCoupled puts the fluid's force on the wetted particles there)
 //   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1),
-//               body (index into bodyNames)
+//               body (index into bodyNames), mooringLine (with moorings: the line holding the particle, -1 none)
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +18,7 @@
 #include "core/Vector.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/neighbours/PeriodicBox.hpp"
+#include "solid/SolidMooring.hpp"
 #include "solid/constitutive/ConstitutiveModel.hpp"
 
 namespace op {
@@ -65,7 +66,7 @@ struct SymmetryPlane {
 // Running totals for the energy budget (time integrals over the run; a few reductions per step).
 struct SolidEnergyTotals {
     double external = 0;  // work done by the prescribed-velocity and clamped particles on the rest, and by the loads
-                          // (gravity, externalForce) on the free particles
+                          // (gravity, externalForce, mooring lines) on the free particles
     double plastic = 0;   // sum_i V_i sigma_eq,i d epsbar_p,i
     double viscous = 0;   // dissipated by the artificial viscosity
     double contact = 0;   // taken up by contact (spring energy + damping + friction)
@@ -101,6 +102,7 @@ struct SolidScene {
     std::vector<SymmetryPlane> symmetryPlanes;
     SolidEnergyTotals energy;
     Vec<Dim> gravity = Vec<Dim>::Zero();  // on every free particle (fsiCoupled: constant/g; sphSolidFoam: none)
+    std::vector<SolidMooring<Dim>> moorings;  // SolidMooring.hpp
 
     bool anyPlastic() const {
         for (const auto& m : materials)

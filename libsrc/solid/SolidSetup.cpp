@@ -101,9 +101,10 @@ void SolidCaseDictionaries::checkUnused() const {
 }
 
 template <int Dim>
-SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
+SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<Dim>& gravity) {
     SolidCaseSetup<Dim> setup;
     SolidScene<Dim>& scene = setup.scene;
+    scene.gravity = gravity;
     const Dictionary& info = dicts.particleInfo;
     const double dx = info.get<double>("spacing", greaterThan(0));
     info.markUsed("dimension");
@@ -212,6 +213,10 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts) {
                 if (scene.symmetryPlanes[a].axis == scene.symmetryPlanes[b].axis)
                     planes->fail("two symmetry planes with the same normal");
     }
+    scene.moorings = readSolidMoorings<Dim>(sp, gravity);
+    if (!scene.moorings.empty() && !scene.symmetryPlanes.empty())
+        sp.failAt("moorings", "mooring lines and symmetry planes together are not supported (a line on a half model "
+                              "would stand for two)");
     return setup;
 }
 
@@ -236,8 +241,8 @@ void assignRegions(const SolidCaseSetup<Dim>& setup, ParticleSet<Dim>& particles
     }
 }
 
-template SolidCaseSetup<2> readSolidCase<2>(const SolidCaseDictionaries&);
-template SolidCaseSetup<3> readSolidCase<3>(const SolidCaseDictionaries&);
+template SolidCaseSetup<2> readSolidCase<2>(const SolidCaseDictionaries&, const Vec<2>&);
+template SolidCaseSetup<3> readSolidCase<3>(const SolidCaseDictionaries&, const Vec<3>&);
 template void assignRegions<2>(const SolidCaseSetup<2>&, ParticleSet<2>&);
 template void assignRegions<3>(const SolidCaseSetup<3>&, ParticleSet<3>&);
 

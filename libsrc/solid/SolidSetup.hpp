@@ -8,6 +8,8 @@
 //                                     bodies { <body> { regions (r1 r2 ...); } }   (absent: one body of all regions)
 //                                     contact { type penalty | none; stiffness; damping; friction; distance; }
 //                                     symmetryPlanes { <name> { normal x | y | z; position; } }
+//                                     moorings { <name> { type linearSpring | catenary; ...; radius; } }
+//                                                (SolidMooring.hpp; catenary lines need gravity)
 //   system/sphSchemes                 kernel { type; hdx; }  artificialViscosity { alpha; beta; }
 //                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
 //                                     neighbourSkin (m, default 0.1 h)
@@ -35,8 +37,9 @@ struct SolidCaseSetup {
     std::vector<int> regionBody;        // by region index
 };
 
+// gravity: on every free particle (fsiCoupled's constant/g; sphSolidFoam has none).
 template <int Dim>
-SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts);
+SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<Dim>& gravity = Vec<Dim>::Zero());
 
 // Sets the int fields "material", "constraint" and "body" of the solid particles read from a time folder (int field
 // "region"); regions of other kinds are not the solid's.

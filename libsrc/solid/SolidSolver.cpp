@@ -1,5 +1,6 @@
 #include "solid/SolidSolver.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <ostream>
@@ -41,6 +42,7 @@ SolidSolver<Dim>::SolidSolver(SolidScene<Dim> scene, bool restart)
       skin_(listSkin(scene_)),
       cells_(kernelInfo(scene_.numerics.kernel).supportFactor * scene_.numerics.h + skin_, scene_.box) {
     initialiseSolidFields(scene_);
+    attachSolidMoorings(scene_.moorings, scene_.particles);
     if (scene_.contact.enabled && scene_.contact.distance + skin_ > cells_.searchRadius())
         throw InputError("the contact distance " + std::to_string(scene_.contact.distance) +
                          " m exceeds the kernel support");
@@ -533,6 +535,7 @@ void SolidSolver<Dim>::computeAcceleration() {
 template <int Dim>
 void SolidSolver<Dim>::addLoads() {
     auto& p = scene_.particles;
+    applySolidMoorings(scene_.moorings, p);
     const Field* load = p.findField("externalForce");
     const Vec<Dim> g = scene_.gravity;
     if (!load && g.isZero()) return;
@@ -599,6 +602,17 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
             loadPower += (w ? (*w)(i) : 1.0) * f.dot(vectorAt<Dim>(u, i));
         }
         external += loadPower;
+    }
+    // The lines' power: each line's force, shared by mass, times its particles' mean velocity.
+    if (!scene_.moorings.empty()) {
+        const auto& line = p.intField("mooringLine").values;
+        std::vector<Vec<Dim>> momentum(scene_.moorings.size(), Vec<Dim>::Zero());
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (line[i] >= 0) momentum[static_cast<std::size_t>(line[i])] += m(i) * vectorAt<Dim>(u, i);
+        for (std::size_t l = 0; l < momentum.size(); ++l) {
+            const auto& ml = scene_.moorings[l];
+            external += ml.force.dot(momentum[l]) / ml.mass;
+        }
     }
     auto& e = scene_.energy;
     e.viscous -= weight * viscous;
@@ -807,6 +821,16 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
         os << "  symmetry planes:";
         for (const auto& plane : scene_.symmetryPlanes) os << " " << char('x' + plane.axis) << " = " << plane.position;
         os << " m; " << mirrorNbr_.size() << " pairs with images\n";
+    }
+    if (!scene_.moorings.empty()) {
+        const auto& line = scene_.particles.intField("mooringLine").values;
+        os << "  mooring lines:";
+        for (std::size_t l = 0; l < scene_.moorings.size(); ++l) {
+            const auto& ml = scene_.moorings[l];
+            os << " " << ml.name << " (" << (ml.line.catenary ? "catenary" : "linear spring") << ", holds "
+               << std::count(line.begin(), line.end(), static_cast<std::int64_t>(l)) << " particles)";
+        }
+        os << "\n";
     }
     os << "  passes: velocity gradient, Jaumann rotation + " << (scene_.anyPlastic() ? "plastic" : "elastic")
        << " stress update, continuity, momentum" << (nm.alpha > 0 || nm.beta > 0 ? " with artificial viscosity" : "")

@@ -34,8 +34,7 @@ int solve(const op::CommandLine& cmd, double dx) {
                             "gives the force the structure is loaded with); " + numerics.integrator +
                                 " is for deltaSphFluid");
     const auto solidDicts = op::SolidCaseDictionaries::read(caseDir, "solidSchemes");
-    op::SolidCaseSetup<Dim> solidSetup = op::readSolidCase<Dim>(solidDicts);
-    solidSetup.scene.gravity = fluidScene.gravity;
+    op::SolidCaseSetup<Dim> solidSetup = op::readSolidCase<Dim>(solidDicts, fluidScene.gravity);
     const auto couplingFile = caseDir / "constant" / "couplingProperties";
     if (!std::filesystem::is_regular_file(couplingFile))
         throw op::InputError("cannot find " + couplingFile.string() + " (wettedBodies, subSteps, solidCourant)");

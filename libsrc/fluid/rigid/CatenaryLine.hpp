@@ -85,7 +85,7 @@ inline CatenaryTension solveCatenary(double x, double z, double L, double w, dou
 template <int Dim>
 struct CatenaryLine {
     Vec<Dim> anchor = Vec<Dim>::Zero();    // world frame
-    Vec<Dim> fairlead = Vec<Dim>::Zero();  // offset from the body's centre, body frame
+    Vec<Dim> fairlead = Vec<Dim>::Zero();  // on a rigid body: offset from its centre, body frame
     double length = 0;                     // unstretched L [m]
     double weight = 0;                     // submerged weight per metre w [N/m] (2D: per metre of span too)
     double EA = 0;                         // axial stiffness [N] (2D: per metre of span)
@@ -93,16 +93,20 @@ struct CatenaryLine {
     Vec<Dim> up = Vec<Dim>::UnitY();       // against gravity
     mutable CatenaryTension last;          // Newton's start for the next solve
 
-    // The force on the body at the fairlead, and the tension there.
-    Vec<Dim> force(const RigidBody<Dim>& body, double* tension = nullptr) const {
-        const Vec<Dim> d = body.pointPosition(fairlead) - anchor;
+    // The force on whatever holds the fairlead at x, and the tension there.
+    Vec<Dim> forceAt(const Vec<Dim>& x, double* tension = nullptr) const {
+        const Vec<Dim> d = x - anchor;
         const double z = d.dot(up);
         const Vec<Dim> horizontal = d - z * up;
-        const double x = horizontal.norm();
-        last = solveCatenary(x, z, length, weight, EA, seabed, last);
+        const double span = horizontal.norm();
+        last = solveCatenary(span, z, length, weight, EA, seabed, last);
         if (tension) *tension = std::hypot(last.H, last.V);
-        const Vec<Dim> towardsAnchor = x > 0 ? Vec<Dim>(-horizontal / x) : Vec<Dim>::Zero();
+        const Vec<Dim> towardsAnchor = span > 0 ? Vec<Dim>(-horizontal / span) : Vec<Dim>::Zero();
         return last.H * towardsAnchor - last.V * up;
+    }
+    // The same with the fairlead on a rigid body (fairlead: body frame).
+    Vec<Dim> force(const RigidBody<Dim>& body, double* tension = nullptr) const {
+        return forceAt(body.pointPosition(fairlead), tension);
     }
     Vec<Dim> fairleadPosition(const RigidBody<Dim>& body) const { return body.pointPosition(fairlead); }
 };

@@ -7,6 +7,7 @@
 
 #include "core/Error.hpp"
 #include "core/dictionary/Dictionary.hpp"
+#include "fluid/rigid/MooringLine.hpp"
 
 namespace op {
 
@@ -135,31 +136,16 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
                 if (!me.isDict()) moorings->failAt(me.keyword(), "each mooring line is a dictionary { anchor ...; }");
                 moorings->markUsed(me.keyword());
                 const Dictionary& md = me.dict();
-                if (md.getChoice("type", {"linearSpring", "catenary"}, "linearSpring") == "catenary") {
-                    if (gravity.norm() == 0)
-                        md.failAt("type", "a catenary line hangs under gravity: constant/g is zero");
-                    CatenaryLine<Dim> c;
-                    c.anchor = md.get<Vec<Dim>>("anchor");
-                    c.fairlead = md.get<Vec<Dim>>("fairlead") - body.rb.centre;
-                    c.length = md.get<double>("length", greaterThan(0));
-                    c.weight = md.get<double>("weight", greaterThan(0));
-                    c.EA = md.get<double>("EA", greaterThan(0));
-                    c.seabed = md.getOrDefault<bool>("seabed", true);
-                    c.up = -gravity.normalized();
-                    md.checkUnused();
-                    body.catenaries.push_back(c);
-                    continue;
-                }
-                MooringSpring<Dim> s;
-                s.anchor = md.get<Vec<Dim>>("anchor");
-                s.fairlead = md.get<Vec<Dim>>("fairlead") - body.rb.centre;  // body frame = world frame at start
-                s.stiffness = md.get<double>("stiffness", greaterThan(0));
-                const double startLength = (s.fairlead + body.rb.centre - s.anchor).norm();
-                s.restLength = md.getOrDefault<double>("restLength", startLength, atLeast(0));
-                s.damping = md.getOrDefault<double>("damping", 0.0, atLeast(0));
-                s.tensionOnly = md.getOrDefault<bool>("tensionOnly", true);
+                MooringLine<Dim> line = readMooringLine<Dim>(md, gravity);
                 md.checkUnused();
-                body.moorings.push_back(s);
+                // Body frame = world frame at the start, from the body's centre.
+                if (line.catenary) {
+                    line.hangingLine.fairlead = line.fairlead - body.rb.centre;
+                    body.catenaries.push_back(line.hangingLine);
+                } else {
+                    line.spring.fairlead = line.fairlead - body.rb.centre;
+                    body.moorings.push_back(line.spring);
+                }
             }
         }
         d.checkUnused();

@@ -23,8 +23,7 @@
 //       {
 //           left { anchor (0.2 0); fairlead (0.45 0.3); stiffness 10000; restLength 0.35; damping 0; }
 //           right { type catenary; anchor (2 0); fairlead (0.65 0.3); length 1.6; weight 20; EA 1e6; seabed yes; }
-//       }                              // fairlead: world point at the start; restLength: default the start length;
-//                                      // type linearSpring (default, MooringSpring.hpp) or catenary (CatenaryLine.hpp)
+//       }                              // each line's keys: MooringLine.hpp (fairlead: world point at the start)
 //   }
 //
 // A body does not pass through other walls (fixed, moving, other bodies): BodyContact's spring-dashpot acts between

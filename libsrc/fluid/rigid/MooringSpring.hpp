@@ -12,26 +12,32 @@ namespace op {
 template <int Dim>
 struct MooringSpring {
     Vec<Dim> anchor = Vec<Dim>::Zero();    // world frame
-    Vec<Dim> fairlead = Vec<Dim>::Zero();  // offset from the body's centre, body frame
+    Vec<Dim> fairlead = Vec<Dim>::Zero();  // on a rigid body: offset from its centre, body frame
     double stiffness = 0;                  // k [N/m] (2D: per unit span)
     double restLength = 0;                 // L0 [m]
     double damping = 0;                    // c [N s/m]
     bool tensionOnly = true;
 
-    // Line tension (positive when pulling the body towards the anchor).
-    double tension(const RigidBody<Dim>& body) const {
-        const Vec<Dim> d = body.pointPosition(fairlead) - anchor;
+    // Line tension (positive when pulling the fairlead towards the anchor) with the fairlead at x moving at u.
+    double tensionAt(const Vec<Dim>& x, const Vec<Dim>& u) const {
+        const Vec<Dim> d = x - anchor;
         const double length = d.norm();
         if (length == 0) return 0;
-        const double rate = body.pointVelocity(fairlead).dot(d) / length;
-        const double T = stiffness * (length - restLength) + damping * rate;
+        const double T = stiffness * (length - restLength) + damping * u.dot(d) / length;
         return tensionOnly ? std::max(T, 0.0) : T;
     }
-    // The force on the body, applied at the fairlead.
-    Vec<Dim> force(const RigidBody<Dim>& body) const {
-        const Vec<Dim> d = body.pointPosition(fairlead) - anchor;
+    // The force on whatever holds the fairlead.
+    Vec<Dim> forceAt(const Vec<Dim>& x, const Vec<Dim>& u) const {
+        const Vec<Dim> d = x - anchor;
         const double length = d.norm();
-        return length > 0 ? Vec<Dim>(-tension(body) / length * d) : Vec<Dim>::Zero();
+        return length > 0 ? Vec<Dim>(-tensionAt(x, u) / length * d) : Vec<Dim>::Zero();
+    }
+    // The same with the fairlead on a rigid body (fairlead: body frame).
+    double tension(const RigidBody<Dim>& body) const {
+        return tensionAt(body.pointPosition(fairlead), body.pointVelocity(fairlead));
+    }
+    Vec<Dim> force(const RigidBody<Dim>& body) const {
+        return forceAt(body.pointPosition(fairlead), body.pointVelocity(fairlead));
     }
     Vec<Dim> fairleadPosition(const RigidBody<Dim>& body) const { return body.pointPosition(fairlead); }
 };
