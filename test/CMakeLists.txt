@@ -45,9 +45,9 @@ foreach(module core particles io functionObjects fluid solid vortex fsi)
 endforeach()
 
 # The Python tools that validations use get their own checks against exact values.
-add_test(NAME "tools: the 2D added-mass boundary elements give the square's 4.754 rho a^2"
+add_test(NAME "tools: the 2D added-mass boundary elements give the square's 4.754 rho a^2 and radiate the energy their damping takes"
          COMMAND ${CMAKE_SOURCE_DIR}/bin/tools/addedMass2d.py -check)
-set_tests_properties("tools: the 2D added-mass boundary elements give the square's 4.754 rho a^2" PROPERTIES LABELS fast)
+set_tests_properties("tools: the 2D added-mass boundary elements give the square's 4.754 rho a^2 and radiate the energy their damping takes" PROPERTIES LABELS fast)
 
 # Physics validations written as Catch2 tests (test/unit/<module>/validation/*.cpp): seconds in Release but minutes
 # under the sanitizers, so they are labelled "validation" (./Alltest runs them, ./Alltest -fast and -sanitize not).

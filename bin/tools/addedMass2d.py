@@ -12,7 +12,17 @@ Used by the moored-body tutorials to predict oscillation periods; checked by `ad
 exact circle (rho pi R^2) and the square of side 2a (4.754 rho a^2, Newman, Marine Hydrodynamics, 1977, section 4.13).
 
     addedMass2d.py -body W B -centre X Y [-tank L H -surface lid|phi0] [-rho 1000] [-panels N]
-prints m_xx and m_yy in kg per metre of span."""
+prints m_xx and m_yy in kg per metre of span.
+
+A floating rectangle at a frequency (the linear radiation problem, where neither limit holds: a body heaving at its
+own natural frequency has omega^2 draft / g < 1):
+    addedMass2d.py -floating WIDTH DRAFT -depth D -omega W [-reach X]   (or -heavePeriod MASS to find the natural
+                                                                          period of free heave)
+solves for the heave potential of a rectangle floating in water of depth D with the linear free-surface condition
+dphi/dz = omega^2 phi / g on the surface panels and outgoing waves (dphi/dn = -i k phi, k from the dispersion
+relation) on vertical boundaries X either side of the body (default 6 D; the evanescent modes have decayed there).
+It prints the added mass a33 = Re Z and the radiation damping b33 = -omega Im Z, Z = rho integral of phi dphi/dn
+over the body, and b33 again from the energy the radiated waves carry away, 2 rho g |eta|^2 c_g (a check)."""
 import argparse
 import math
 import sys
@@ -101,6 +111,78 @@ def added_mass(width, height, centre, tank=None, surface="phi0", rho=1000.0, pan
     return m
 
 
+def wavenumber(omega, depth, g=9.81):
+    """k of omega^2 = g k tanh(k d), by Newton's method from the deep-water value."""
+    k = max(omega * omega / g, omega / math.sqrt(g * depth))
+    for _ in range(100):
+        f = g * k * math.tanh(k * depth) - omega * omega
+        df = g * math.tanh(k * depth) + (g * k * depth / math.cosh(k * depth) ** 2 if k * depth < 30 else 0.0)
+        step = f / df
+        k -= step
+        if abs(step) < 1e-14 * k:
+            break
+    return k
+
+
+def floating_heave(width, draft, depth, omega, reach=None, rho=1000.0, g=9.81, panels_per_metre=200):
+    """(a33, b33, b33 from the radiated energy) [kg/m, kg/(m s)] of a width x draft rectangle floating in water of
+    depth `depth`, heaving at omega, with outgoing waves at the vertical boundaries `reach` either side of it."""
+    reach = 6 * depth if reach is None else reach
+    k = wavenumber(omega, depth, g)
+    nu = omega * omega / g
+    w = 0.5 * width
+    x0, x1, top, keel = -w - reach, w + reach, depth, depth - draft
+    # Walked with the fluid on the left (its outward normal to the right): the left end down, the floor, the right
+    # end up, the free surface leftwards with the body's wetted sides and keel in it.
+    pieces = [([(x0, top), (x0, 0)], "radiate"), ([(x0, 0), (x1, 0)], "wall"), ([(x1, 0), (x1, top)], "radiate"),
+              ([(x1, top), (w, top)], "surface"), ([(w, top), (w, keel), (-w, keel), (-w, top)], "body"),
+              ([(-w, top), (x0, top)], "surface")]
+    p0s, p1s, kinds = [], [], []
+    for corners, kind in pieces:
+        a, b = polyline(corners, panels_per_metre if kind in ("body", "surface") else panels_per_metre / 4, False)
+        p0s.append(a), p1s.append(b)
+        kinds += [kind] * len(a)
+    p0, p1, kind = np.vstack(p0s), np.vstack(p1s), np.array(kinds)
+    t = p1 - p0
+    length = np.linalg.norm(t, axis=1)
+    t /= length[:, None]
+    normal = np.column_stack([t[:, 1], -t[:, 0]])
+    mid = 0.5 * (p0 + p1)
+    G, Hm = influence(mid, p0, p1, t, normal, length)
+    n = len(kind)
+    # (1/2) phi_i + sum_j H_ij phi_j = sum_j G_ij q_j with q = alpha phi on the surface (alpha = nu) and the ends
+    # (alpha = -i k), q = n_y on the body (unit heave velocity), q = 0 on the floor.
+    alpha = np.zeros(n, complex)
+    alpha[kind == "surface"] = nu
+    alpha[kind == "radiate"] = -1j * k
+    q_body = np.where(kind == "body", normal[:, 1], 0.0)
+    A = 0.5 * np.eye(n) + Hm - G * alpha[None, :]
+    phi = np.linalg.solve(A.astype(complex), G @ q_body)
+    body = kind == "body"
+    Z = rho * np.sum(phi[body] * q_body[body] * length[body])
+    a33, b33 = Z.real, -omega * Z.imag
+    # The radiated waves: eta = -(i omega / g) phi at the surface, far out (the last surface panels either side).
+    surface = np.where(kind == "surface")[0]
+    far = np.concatenate([surface[:3], surface[-3:]])
+    eta = np.abs(omega / g * phi[far]).mean()
+    cg = 0.5 * omega / k * (1 + (2 * k * depth / math.sinh(2 * k * depth) if k * depth < 30 else 0.0))
+    return a33, b33, 2 * rho * g * eta * eta * cg
+
+
+def heave_period(width, draft, depth, mass, reach=None, rho=1000.0, g=9.81):
+    """The natural period of free heave, 2 pi / omega with omega^2 (mass + a33(omega)) = rho g width, by fixed-point
+    iteration from the infinite-frequency-free start; also returns a33 and b33 there."""
+    stiffness = rho * g * width
+    omega = math.sqrt(stiffness / (mass + rho * width * draft))
+    for _ in range(50):
+        a33, b33, _ = floating_heave(width, draft, depth, omega, reach, rho, g)
+        new = math.sqrt(stiffness / (mass + a33))
+        if abs(new - omega) < 1e-10 * omega:
+            break
+        omega = new
+    return 2 * math.pi / omega, a33, b33
+
+
 def check():
     """The method against the exact square, and its convergence; the tank walls' effect vanishing far away."""
     a, rho = 0.5, 1000.0
@@ -126,6 +208,22 @@ def check():
               f"{excess[surface]:+.4f}")
     if not (abs(excess["lid"]) < 0.01 and abs(excess["phi0"]) < 0.01 and excess["lid"] > excess["phi0"]):
         failures += 1
+    # The radiation problem: the damping from the pressure on the body equals the damping from the energy the waves
+    # carry away (two different integrals of one solution), and neither moves when the outgoing-wave boundaries do
+    # (the radiation condition there is right once the evanescent modes have decayed).
+    for omega in (3.0, 6.0):
+        a33, b33, b_energy = floating_heave(0.5, 0.05, 0.4, omega)
+        gap = b_energy / b33 - 1
+        print(f"floating 0.5 x 0.05 rectangle, depth 0.4, omega {omega}: a33 {a33:.2f} kg/m, b33 {b33:.2f} kg/(m s), "
+              f"from the radiated energy {b_energy:.2f} ({gap:+.4f})")
+        if not (b33 > 0 and abs(gap) < 0.01):
+            failures += 1
+        if omega == 3.0:  # the longer waves: the farther the evanescent modes reach
+            far = floating_heave(0.5, 0.05, 0.4, omega, reach=10 * 0.4)
+            print(f"  outgoing-wave boundaries at 10 d instead of 6 d: a33 {far[0] / a33 - 1:+.4f}, b33 "
+                  f"{far[1] / b33 - 1:+.4f}")
+            if not (abs(far[0] / a33 - 1) < 0.005 and abs(far[1] / b33 - 1) < 0.005):
+                failures += 1
     return failures
 
 
@@ -137,10 +235,25 @@ def main():
     ap.add_argument("-surface", choices=("lid", "phi0"), default="phi0")
     ap.add_argument("-rho", type=float, default=1000.0)
     ap.add_argument("-panels", type=int, default=400, help="panels per metre on the body")
+    ap.add_argument("-floating", nargs=2, type=float, metavar=("WIDTH", "DRAFT"))
+    ap.add_argument("-depth", type=float)
+    ap.add_argument("-omega", type=float)
+    ap.add_argument("-heavePeriod", type=float, metavar="MASS", help="the free-heave period of a body of this mass")
+    ap.add_argument("-reach", type=float)
     ap.add_argument("-check", action="store_true", help="test the method against exact values")
     args = ap.parse_args()
     if args.check:
         sys.exit(1 if check() else 0)
+    if args.floating:
+        if not args.depth or not (args.omega or args.heavePeriod):
+            ap.error("-floating needs -depth and -omega or -heavePeriod")
+        if args.heavePeriod:
+            T, a33, b33 = heave_period(*args.floating, args.depth, args.heavePeriod, args.reach, args.rho)
+            print(f"T {T:.4f} s a33 {a33:.4f} b33 {b33:.4f}")
+        else:
+            a33, b33, b_energy = floating_heave(*args.floating, args.depth, args.omega, args.reach, args.rho)
+            print(f"a33 {a33:.4f} b33 {b33:.4f} b33_energy {b_energy:.4f}")
+        return
     if not args.body:
         ap.error("give -body WIDTH HEIGHT (or -check)")
     m = added_mass(*args.body, tuple(args.centre), tank=args.tank, surface=args.surface, rho=args.rho,

@@ -46,7 +46,7 @@ std::vector<waves::WaveComponent> spectralWaveComponents(const Dictionary& d, do
     }
     // The peak wave must not break at the paddle (Miche's limit at Tp for the sea's highest linear crest).
     const double kp = waves::waveNumber(2 * M_PI / Tp, depth, g);
-    const double Hmax = 0.142 * (2 * M_PI / kp) * std::tanh(kp * depth);
+    const double Hmax = waves::micheBreakingHeight(kp, depth);
     double crest = 0;
     for (const auto& w : components) crest += w.amplitude;
     if (type == "focusedWave" && 2 * crest > Hmax)
@@ -124,7 +124,7 @@ public:
         k_ = waves::waveNumber(omega_, depth_, g);
         const double kd = k_ * depth_;
         // Miche's limit: a regular wave higher than 0.142 L tanh(kd) breaks; no paddle motion makes it.
-        const double Hmax = 0.142 * (2 * M_PI / k_) * std::tanh(kd);
+        const double Hmax = waves::micheBreakingHeight(k_, depth_);
         if (H_ > Hmax)
             d.failAt("waveHeight", "a wave of height " + std::to_string(H_) + " m and period " +
                                        std::to_string(2 * M_PI / omega_) + " s in " + std::to_string(depth_) +
@@ -137,11 +137,11 @@ public:
         if (order == 2) {
             const std::vector<std::string> theories =
                 piston ? std::vector<std::string>{"schaffer", "madsen"} : std::vector<std::string>{"schaffer"};
-            theory_ = d.getChoice("secondOrderTheory", theories, "schaffer");
+            const std::string theory = d.getChoice("secondOrderTheory", theories, "schaffer");
             const waves::SecondOrderStroke full = waves::secondOrderStroke(shape, H_, omega_, depth_, g);
-            X2_ = theory_ == "madsen" ? std::complex<double>(0, -waves::madsenSecondOrderAmplitude(H_, depth_, k_))
+            X2_ = theory == "madsen" ? std::complex<double>(0, -waves::madsenSecondOrderAmplitude(H_, depth_, k_))
                                       : full.amplitude;
-            s << ", second order (" << theory_ << ") " << std::abs(X2_) << " m at phase " << std::arg(X2_)
+            s << ", second order (" << theory << ") " << std::abs(X2_) << " m at phase " << std::arg(X2_)
               << " rad (the first-order stroke alone would make a free second harmonic of " << full.spuriousFreeAmplitude
               << " m, " << std::lround(100 * full.spuriousFreeAmplitude / full.boundAmplitude)
               << " % of the bound one)";
@@ -176,7 +176,6 @@ public:
 private:
     double omega_, phase_, ramp_, H_, depth_, k_ = 0, half_ = 0;
     std::complex<double> X2_ = 0;
-    std::string theory_;
     std::string describe_;
 };
 

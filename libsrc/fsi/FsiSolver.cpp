@@ -94,15 +94,21 @@ template <int Dim>
 void FsiSolver<Dim>::describe(std::ostream& os) const {
     fluid_->describe(os);
     solid_->describe(os);
-    const double dtFluid = fluid_->stableDeltaT(0.2), dtSolid = solid_->stableDeltaT(settings_.solidCourant);
     os << "Coupling: " << fluid_->structure().size() << " wetted solid particles (bodies";
     for (const auto& b : settings_.wettedBodies) os << " " << b;
     os << ") are moving walls for the fluid; the fluid's force on each is its load; the solid sub-steps "
        << (settings_.subSteps == 0 ? "auto (solidCourant " + std::to_string(settings_.solidCourant) + ")"
                                    : std::to_string(settings_.subSteps) + " times")
-       << " per fluid step: stable steps at the start fluid " << dtFluid << " s (maxCo 0.2), solid " << dtSolid
-       << " s, ratio " << dtFluid / dtSolid << "; the structure's acceleration in its wall pressure: "
+       << " per fluid step; the structure's acceleration in its wall pressure: "
        << (settings_.wallAcceleration ? "mean over the last step" : "zero") << "\n";
+}
+
+template <int Dim>
+std::string FsiSolver<Dim>::startStepDetail(double dt) const {
+    std::ostringstream s;
+    s << "; the solid's stable step " << solid_->stableDeltaT(settings_.solidCourant) << " s (solidCourant "
+      << settings_.solidCourant << "): " << subStepsFor(dt) << " solid steps per fluid step";
+    return s.str();
 }
 
 template <int Dim>

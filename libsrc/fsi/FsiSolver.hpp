@@ -66,6 +66,7 @@ public:
     }
     void describe(std::ostream& os) const;
     std::string throughputDetail(double particleStepsPerSecond) const;
+    std::string startStepDetail(double dt) const;  // the solid's steps in a fluid step of dt
 
     // The solid steps the next fluid step of dt takes.
     int subStepsFor(double dt) const;

@@ -17,6 +17,7 @@
 // and optionally
 //   StepStatistics statistics(double dt) const;          // courantMean, courantMax: printed each step
 //   std::string throughputDetail(double particleStepsPerSecond) const;   // appended to the throughput line
+//   std::string startStepDetail(double dt) const;                        // appended to the start step's line
 //   const SolidScene& solidScene() const;                                // the solid's, for controlDict's
 //                                                                        // solidFunctions (fsiCoupled)
 //   std::vector<const ParticleSet<Dim>*> writtenSets() const;            // the sets written, when the solver keeps
@@ -53,9 +54,13 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
         }
     }();
     const auto& controls = time.controls();
-    std::cout << "Time step limits at the start: stable dt " << solver.stableDeltaT(controls.maxCo) << " s"
+    const double startDt = solver.stableDeltaT(controls.maxCo);
+    std::cout << "Time step limits at the start: stable dt " << startDt << " s"
               << (controls.adjustTimeStep ? " (adjustable, maxCo " : " (fixed deltaT ")
-              << (controls.adjustTimeStep ? controls.maxCo : controls.deltaT) << ")\n";
+              << (controls.adjustTimeStep ? controls.maxCo : controls.deltaT) << ")";
+    if constexpr (requires { solver.startStepDetail(1.0); })
+        std::cout << solver.startStepDetail(controls.adjustTimeStep ? startDt : controls.deltaT);
+    std::cout << "\n";
     if (cmd.dryRun()) {
         std::cout << "\nDry run: every dictionary read and checked; nothing written\n\nEnd\n";
         return 0;
@@ -65,7 +70,7 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
     if constexpr (requires { solver.solidScene(); }) solidFunctions.start(time, solver.solidScene());
 
     std::cout << "\nStarting time loop\n\n";
-    RunMonitor monitor(std::cout, time.startTime(), time.endTime());
+    RunMonitor monitor(std::cout, time.startTime(), time.endTime(), 10.0, controls.log);
     while (time.run()) {
         time.setDeltaT(controls.adjustTimeStep ? solver.stableDeltaT(controls.maxCo) : controls.deltaT);
         const double t0 = time.value();
@@ -87,6 +92,7 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
         }
         monitor.endStep(time.value(), solver.particleCount(), time.elapsedCpuTime(), time.elapsedClockTime());
     }
+    monitor.closeSteps();
     std::cout << "Steps: " << monitor.steps() << ", particle-steps/s: " << monitor.particleStepsPerSecond();
     if constexpr (requires { solver.throughputDetail(1.0); })
         std::cout << solver.throughputDetail(monitor.particleStepsPerSecond());

@@ -64,12 +64,11 @@ void attachSolidMoorings(const std::vector<SolidMooring<Dim>>& moorings, Particl
 }
 
 template <int Dim>
-void applySolidMoorings(std::vector<SolidMooring<Dim>>& moorings, ParticleSet<Dim>& particles) {
+void evaluateSolidMoorings(std::vector<SolidMooring<Dim>>& moorings, const ParticleSet<Dim>& particles) {
     if (moorings.empty()) return;
     const auto& line = particles.intField("mooringLine").values;
     const Field& m = particles.field("mass");
     const Field& u = particles.field("velocity");
-    Field& a = particles.field("acceleration");
     for (auto& ml : moorings) ml.mass = 0, ml.fairlead.setZero(), ml.velocity.setZero();
     for (std::size_t i = 0; i < particles.size(); ++i) {
         if (line[i] < 0) continue;
@@ -82,6 +81,14 @@ void applySolidMoorings(std::vector<SolidMooring<Dim>>& moorings, ParticleSet<Di
         ml.line.hangingLine.last = {};  // the same start for Newton at every evaluation: restarts are exact
         ml.force = ml.line.forceAt(ml.fairlead, ml.velocity, &ml.tension);
     }
+}
+
+template <int Dim>
+void applySolidMoorings(std::vector<SolidMooring<Dim>>& moorings, ParticleSet<Dim>& particles) {
+    if (moorings.empty()) return;
+    evaluateSolidMoorings(moorings, particles);
+    const auto& line = particles.intField("mooringLine").values;
+    Field& a = particles.field("acceleration");
     for (std::size_t i = 0; i < particles.size(); ++i) {
         if (line[i] < 0) continue;
         const SolidMooring<Dim>& ml = moorings[static_cast<std::size_t>(line[i])];
@@ -93,6 +100,8 @@ template std::vector<SolidMooring<2>> readSolidMoorings<2>(const Dictionary&, co
 template std::vector<SolidMooring<3>> readSolidMoorings<3>(const Dictionary&, const Vec<3>&);
 template void attachSolidMoorings<2>(const std::vector<SolidMooring<2>>&, ParticleSet<2>&);
 template void attachSolidMoorings<3>(const std::vector<SolidMooring<3>>&, ParticleSet<3>&);
+template void evaluateSolidMoorings<2>(std::vector<SolidMooring<2>>&, const ParticleSet<2>&);
+template void evaluateSolidMoorings<3>(std::vector<SolidMooring<3>>&, const ParticleSet<3>&);
 template void applySolidMoorings<2>(std::vector<SolidMooring<2>>&, ParticleSet<2>&);
 template void applySolidMoorings<3>(std::vector<SolidMooring<3>>&, ParticleSet<3>&);
 

@@ -44,6 +44,10 @@ std::vector<SolidMooring<Dim>> readSolidMoorings(const Dictionary& solidProperti
 template <int Dim>
 void attachSolidMoorings(const std::vector<SolidMooring<Dim>>& moorings, ParticleSet<Dim>& particles);
 
+// Evaluates every line at the particles' state: its fairlead, force and tension.
+template <int Dim>
+void evaluateSolidMoorings(std::vector<SolidMooring<Dim>>& moorings, const ParticleSet<Dim>& particles);
+
 // Evaluates every line at the particles' state and adds its share of the force to each held particle's
 // acceleration (field acceleration).
 template <int Dim>

@@ -43,6 +43,9 @@ SolidSolver<Dim>::SolidSolver(SolidScene<Dim> scene, bool restart)
       cells_(kernelInfo(scene_.numerics.kernel).supportFactor * scene_.numerics.h + skin_, scene_.box) {
     initialiseSolidFields(scene_);
     attachSolidMoorings(scene_.moorings, scene_.particles);
+    // The lines' state at the start: a restart's first half kick uses the written acceleration, which has their
+    // force in it, and its work needs that force.
+    evaluateSolidMoorings(scene_.moorings, scene_.particles);
     if (scene_.contact.enabled && scene_.contact.distance + skin_ > cells_.searchRadius())
         throw InputError("the contact distance " + std::to_string(scene_.contact.distance) +
                          " m exceeds the kernel support");

@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
     }
 
     std::cout << "\nStarting time loop\n\n";
-    op::RunMonitor monitor(std::cout, time.startTime(), time.endTime());
+    op::RunMonitor monitor(std::cout, time.startTime(), time.endTime(), 10.0, controls.log);
     while (time.run()) {
         time.setDeltaT(controls.deltaT);
         ++time;

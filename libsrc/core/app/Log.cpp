@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <ostream>
+#include <sstream>
 
 #include "Version.hpp"
 
@@ -39,23 +40,44 @@ void printBanner(std::ostream& os, const CommandLine& cmd) {
     printDivider(os);
 }
 
-RunMonitor::RunMonitor(std::ostream& os, double startTime, double endTime, double progressInterval)
+RunMonitor::RunMonitor(std::ostream& os, double startTime, double endTime, double progressInterval, LogInterval log)
     : os_(os), startTime_(startTime), endTime_(endTime), interval_(progressInterval),
-      start_(std::chrono::steady_clock::now()), lastProgress_(start_) {}
+      start_(std::chrono::steady_clock::now()), lastProgress_(start_), log_(log), nextLog_(startTime) {}
 
 void RunMonitor::timeStep(double time, double deltaT, bool adjustable) {
-    os_ << "Time = " << time << "\n\n";
-    if (adjustable) os_ << "deltaT = " << deltaT << "\n";
+    if (log_.seconds > 0) {
+        // A step prints when it reaches the next multiple of the interval (to round-off), the first one always.
+        printing_ = steps_ == 0 || time >= nextLog_ - 1e-9 * log_.seconds;
+        if (printing_) nextLog_ = (std::floor(time / log_.seconds + 1e-9) + 1) * log_.seconds;
+    } else {
+        printing_ = steps_ % log_.steps == 0;
+    }
+    std::ostringstream s;
+    s << "Time = " << time << "\n\n";
+    if (adjustable) s << "deltaT = " << deltaT << "\n";
+    block_ = s.str();
+    if (printing_) flush();  // at once, so that what the step itself prints comes after its header
 }
 
-void RunMonitor::courant(double mean, double max) { os_ << "Courant Number mean: " << mean << " max: " << max << "\n"; }
+void RunMonitor::courant(double mean, double max) {
+    std::ostringstream s;
+    s << "Courant Number mean: " << mean << " max: " << max << "\n";
+    block_ += s.str();
+    if (printing_) flush();
+}
+
+void RunMonitor::flush() {
+    os_ << block_;
+    block_.clear();
+}
 
 void RunMonitor::endStep(double time, std::size_t particles, double cpuSeconds, double clockSeconds) {
     ++steps_;
     particleSteps_ += static_cast<double>(particles);
     char buf[96];
     std::snprintf(buf, sizeof buf, "ExecutionTime = %.6g s  ClockTime = %.0f s\n\n", cpuSeconds, std::round(clockSeconds));
-    os_ << buf;
+    block_ += buf;
+    if (printing_) flush();
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - lastProgress_).count() < interval_) return;
     lastProgress_ = now;
@@ -73,6 +95,11 @@ double RunMonitor::particleStepsPerSecond() const {
     return elapsed > 0 ? particleSteps_ / elapsed : 0.0;
 }
 
-void RunMonitor::end() { os_ << "End\n\n"; }
+void RunMonitor::closeSteps() { flush(); }
+
+void RunMonitor::end() {
+    flush();
+    os_ << "End\n\n";
+}
 
 }  // namespace op

@@ -56,6 +56,11 @@ TimeControls TimeControls::read(const Dictionary& d) {
     c.maxCo = d.getOrDefault<double>("maxCo", 1.0, greaterThan(0));
     c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", 1e300, greaterThan(0));
     c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
+    if (d.getChoice("logControl", {"timeStep", "runTime"}, "timeStep") == "runTime") {
+        c.log.seconds = d.get<double>("logInterval", greaterThan(0));
+    } else {
+        c.log.steps = d.getOrDefault<long>("logInterval", 1, atLeast(1));
+    }
     if (c.stopAt == StopAt::endTime && c.endTime < c.startTime && c.startFrom == StartFrom::startTime)
         d.failAt("endTime", "endTime " + exact(c.endTime) + " is before startTime " + exact(c.startTime));
     d.markUsed("functions");

@@ -1,7 +1,9 @@
 #pragma once
 // Simulation time and its control by system/controlDict, with the keys and meanings OpenFOAM users know:
 // startFrom, startTime, stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat,
-// writePrecision, timeFormat, timePrecision, adjustTimeStep, maxCo, maxDeltaT, runTimeModifiable, functions.
+// writePrecision, timeFormat, timePrecision, adjustTimeStep, maxCo, maxDeltaT, runTimeModifiable, functions;
+// and logControl timeStep | runTime with logInterval (how often the per-step block is printed: every logInterval
+// steps, default 1, or every logInterval seconds of simulated time; the first and last steps always).
 //
 // A solver's loop reads:
 //   op::Time time(cmd.caseDir());
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/app/LogInterval.hpp"
 #include "core/dictionary/Dictionary.hpp"
 
 namespace op {
@@ -44,6 +47,7 @@ struct TimeControls {
     double maxCo = 1.0;
     double maxDeltaT = 1e300;
     bool runTimeModifiable = true;
+    LogInterval log;
     std::string application;
 
     // Reads and validates every key; unknown keys are reported (with the nearest valid one) except inside

@@ -33,6 +33,10 @@ inline double waveNumber(double omega, double depth, double g) {
     return k;
 }
 
+// Miche's breaking limit: a regular wave of wavenumber k in water of depth d higher than 0.142 L tanh(kd) breaks
+// (L = 2 pi / k); deep water 0.142 L, shallow water 0.89 d.
+inline double micheBreakingHeight(double k, double depth) { return 0.142 * (2 * M_PI / k) * std::tanh(k * depth); }
+
 // Wave height per paddle stroke (peak to peak) for a piston and for a bottom-hinged flap, at relative depth kd.
 inline double pistonHeightPerStroke(double kd) {
     return 2 * (std::cosh(2 * kd) - 1) / (std::sinh(2 * kd) + 2 * kd);

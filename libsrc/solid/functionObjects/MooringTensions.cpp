@@ -22,6 +22,7 @@ void MooringTensions<Dim>::execute(const Time& time, const SolidScene<Dim>& scen
         std::string header = "Time[s]";
         for (const auto& m : scene.moorings) {
             header += "\t" + m.name + "_T[N]";
+            for (int d = 0; d < Dim; ++d) header += "\t" + m.name + "_F" + "xyz"[d] + "[N]";
             for (int d = 0; d < Dim; ++d) header += "\t" + m.name + "_" + "xyz"[d] + "[m]";
         }
         file_.emplace(this->caseDir(), this->name(), this->startTimeName(), "tensions.dat", header);
@@ -30,6 +31,7 @@ void MooringTensions<Dim>::execute(const Time& time, const SolidScene<Dim>& scen
     out << time.value();
     for (const auto& m : scene.moorings) {
         out << '\t' << m.tension;
+        for (int d = 0; d < Dim; ++d) out << '\t' << m.force[d];
         for (int d = 0; d < Dim; ++d) out << '\t' << m.fairlead[d];
     }
     out << '\n';

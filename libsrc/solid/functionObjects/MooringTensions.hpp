@@ -1,8 +1,9 @@
 #pragma once
 // type mooringTensions;   (no keys)
 // The solid's mooring lines (constant/solidProperties moorings { }, SolidMooring.hpp) at each execution:
-// postProcessing/<name>/<startTime>/tensions.dat: Time[s], then per line its tension at the fairlead [N; 2D N/m]
-// and the fairlead's position (the held particles' mass centre) [m]: <line>_T[N] <line>_x[m] <line>_y[m] [<line>_z[m]].
+// postProcessing/<name>/<startTime>/tensions.dat: Time[s], then per line its tension at the fairlead [N; 2D N/m],
+// its force on the solid [N] and the fairlead's position (the held particles' mass centre) [m]:
+// <line>_T[N] <line>_Fx[N] <line>_Fy[N] [<line>_Fz[N]] <line>_x[m] <line>_y[m] [<line>_z[m]].
 // The values are those of the solid's last force evaluation (the last step's end).
 #include <optional>
 

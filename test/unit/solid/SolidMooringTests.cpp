@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "solid/SolidSolver.hpp"
+#include "solid/functionObjects/SolidBodyMotion.hpp"
 #include "solid/constitutive/LinearElastic.hpp"
 
 using namespace op;
@@ -98,4 +99,20 @@ TEST_CASE("solid mooring lines hold the particles they are given, and no two lin
             "constant/solidProperties");
         CHECK_THROWS_WITH(readSolidMoorings<2>(sp, Vec<2>::Zero()), Catch::Contains("gravity"));
     }
+}
+
+TEST_CASE("solidBodyMotion's fit recovers a rigid motion exactly") {
+    SolidScene<2> scene = blockOnSpring("a { anchor (0.5 0.05); fairlead (0.1 0.05); stiffness 10; }");
+    SolidSolver<2> solver(std::move(scene));
+    auto& p = solver.scene().particles;
+    const double angle = 0.3;
+    const Vec<2> centre(0.05, 0.05), shift(0.2, -0.1);
+    const Eigen::Rotation2Dd R(angle);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec<2> X = p.position(i), x = centre + shift + R * (X - centre);
+        for (int d = 0; d < 2; ++d) p.x(d)[i] = x[d], p.field("displacement")(i, d) = x[d] - X[d];
+    }
+    const auto fit = fitRigidMotion(p, 0);
+    CHECK(fit.rotation[0] == Approx(angle).epsilon(1e-12));
+    CHECK((fit.centre - centre - shift).norm() < 1e-14);
 }
