@@ -23,6 +23,7 @@ CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<
     const Entry* n = dict.findEntry("subSteps");
     if (n && !n->startsWithWord("auto")) s.subSteps = dict.get<int>("subSteps", between(1, 100000));
     s.solidCourant = dict.getOrDefault<double>("solidCourant", 0.5, between(1e-3, 1));
+    s.maxSubSteps = dict.getOrDefault<int>("maxSubSteps", 10000, between(1, 100000000));
     s.wallAcceleration = dict.getChoice("wallAcceleration", {"zero", "mean"}, "zero") == "mean";
     return s;
 }
@@ -53,7 +54,19 @@ std::vector<std::size_t> FsiSolver<Dim>::wettedParticles(const SolidScene<Dim>& 
 template <int Dim>
 int FsiSolver<Dim>::subStepsFor(double dt) const {
     const double solidStable = solid_->stableDeltaT(settings_.solidCourant);
-    if (settings_.subSteps == 0) return std::max(1, static_cast<int>(std::ceil(dt / solidStable * (1 - 1e-12))));
+    if (settings_.subSteps == 0) {
+        const double n = std::ceil(dt / solidStable * (1 - 1e-12));
+        if (!(n <= settings_.maxSubSteps)) {
+            std::ostringstream os;
+            os << "fsiCoupled: a fluid step of " << dt << " s needs " << n << " solid steps of at most " << solidStable
+               << " s (the solid's stable step at solidCourant " << settings_.solidCourant
+               << "), more than constant/couplingProperties' maxSubSteps " << settings_.maxSubSteps
+               << ": the structure is much stiffer than the fluid's step allows (P-wave speed against c0), or a "
+                  "solid particle moves fast (a diverging structure); raise maxSubSteps if this is meant";
+            throw FatalError(os.str());
+        }
+        return std::max(1, static_cast<int>(n));
+    }
     // A fixed count that makes the solid's step unstable would only diverge later, with a less clear message.
     if (dt / settings_.subSteps > solid_->stableDeltaT(1.0)) {
         std::ostringstream os;

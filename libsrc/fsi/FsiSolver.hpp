@@ -29,6 +29,8 @@ namespace op {
 //                            default: every body
 //   subSteps      auto;      solid steps per fluid step: auto (from both stable steps) or a whole number >= 1
 //   solidCourant  0.5;       with auto: the solid's steps are solidCourant h / (c_p + |u|max) at most
+//   maxSubSteps   10000;     with auto: a fluid step that would need more solid steps stops the run with a message
+//                            (a structure far stiffer than meant, or a solid particle thrown at speed)
 //   wallAcceleration zero;   the structure's acceleration in its images' Adami wall pressure: zero (the default)
 //                            or mean (its mean over the last step). mean is an explicit added-mass feedback
 //                            (StructureWalls.hpp): a floating block of density 500 rings by 0.13 m with it and
@@ -38,6 +40,7 @@ struct CouplingSettings {
     std::vector<std::string> wettedBodies;
     int subSteps = 0;  // 0: auto
     double solidCourant = 0.5;
+    int maxSubSteps = 10000;
     bool wallAcceleration = false;  // mean (true) or zero
 };
 

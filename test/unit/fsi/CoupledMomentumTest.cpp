@@ -43,7 +43,7 @@ Totals<Dim> totals(const FsiSolver<Dim>& s) {
 
 // 2D: a 20 x 20 block of water two spacings from a 6 x 20 solid block; 3D: 8 x 8 x 8 and 3 x 8 x 8.
 template <int Dim>
-FsiSolver<Dim> waterOnBlock(const Vec<Dim>& gravity) {
+FsiSolver<Dim> waterOnBlock(const Vec<Dim>& gravity, int maxSubSteps = 10000) {
     const int n = Dim == 2 ? 20 : 8, thick = Dim == 2 ? 6 : 3;
     auto at = [](double x, int j, int k) {
         Vec<Dim> r;
@@ -91,6 +91,7 @@ FsiSolver<Dim> waterOnBlock(const Vec<Dim>& gravity) {
     p.eos.c0 = p.c0;
     CouplingSettings coupling;
     coupling.wettedBodies = {"solid"};
+    coupling.maxSubSteps = maxSubSteps;
     StructureWalls<Dim>::addImages(fluid.particles, solidSolver->scene().particles,
                                    FsiSolver<Dim>::wettedParticles(solidSolver->scene(), coupling));
     StructureWalls<Dim> images(fluid.particles, solidSolver->scene().particles, 0.0);
@@ -169,4 +170,11 @@ TEST_CASE("the solid's sub-steps converge to the common-step run", "[fsi]") {
     CHECK(n > 2);
     CHECK(eCoarse < 0.05);
     CHECK(eFine < eCoarse / 1.8);
+}
+
+TEST_CASE("a fluid step that needs more solid steps than maxSubSteps stops the run, naming the key", "[fsi]") {
+    FsiSolver<2> s = waterOnBlock<2>(Vec<2>::Zero(), 4);
+    const double dt = s.stableDeltaT(0.2);
+    REQUIRE(s.subStepsFor(0.5 * dt) <= 4);  // a shorter step is allowed (3 solid steps)
+    CHECK_THROWS_WITH(s.advance(dt, 0.0, dt), Catch::Contains("maxSubSteps 4") && Catch::Contains("stiffer"));
 }

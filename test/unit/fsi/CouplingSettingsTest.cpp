@@ -26,7 +26,9 @@ TEST_CASE("coupling settings: defaults, and each wrong key named", "[fsi]") {
     CHECK(!s.wallAcceleration);  // zero: tutorials/fsiCoupled/floatingBlock shows why
     CHECK(op::readCouplingSettings(op::Dictionary::fromString("wallAcceleration mean;", "c"), {"plate"}).wallAcceleration);
     CHECK(op::readCouplingSettings(op::Dictionary::fromString("subSteps 20;", "c"), {"plate"}).subSteps == 20);
-    CHECK(error("wettedBodies (plate); subSteps auto; solidCourant 0.3;").empty());
+    CHECK(s.maxSubSteps == 10000);
+    CHECK(error("wettedBodies (plate); subSteps auto; solidCourant 0.3; maxSubSteps 50;").empty());
+    CHECK_THAT(error("maxSubSteps 0;"), Catch::Contains("maxSubSteps"));
     CHECK_THAT(error("wettedBodies (plat);"), Catch::Contains("wettedBodies") && Catch::Contains("plate clamp"));
     CHECK_THAT(error("wettedBodies ();"), Catch::Contains("wettedBodies"));
     CHECK_THAT(error("subSteps 0;"), Catch::Contains("subSteps"));
