@@ -25,9 +25,17 @@ std::vector<std::array<double, 3>> loadVtkPoints(const std::filesystem::path& fi
 
 template <int Dim>
 void report(const op::GeneratedParticles<Dim>& g) {
-    std::printf("\n%-20s %-6s %-16s %12s\n", "Region", "kind", "material", "particles");
-    for (const auto& r : g.regions)
-        std::printf("%-20s %-6s %-16s %12zu\n", r.name.c_str(), op::kindName(r.kind), r.material.c_str(), r.count);
+    std::printf("\n%-20s %-6s %-16s %12s   %s\n", "Region", "kind", "material", "particles", "extent [m]");
+    for (const auto& r : g.regions) {
+        std::string extent;
+        for (int d = 0; d < Dim; ++d) {
+            char buf[80];
+            std::snprintf(buf, sizeof buf, "%s%c %g..%g", d ? "  " : "", "xyz"[d], r.extentLo[d], r.extentHi[d]);
+            extent += buf;
+        }
+        std::printf("%-20s %-6s %-16s %12zu   %s\n", r.name.c_str(), op::kindName(r.kind), r.material.c_str(), r.count,
+                    extent.c_str());
+    }
     std::printf("\nTotal: %zu particles (", g.particles.size());
     bool first = true;
     for (int k = 0; k < op::nParticleKinds; ++k) {
@@ -37,6 +45,8 @@ void report(const op::GeneratedParticles<Dim>& g) {
         first = false;
     }
     std::printf("), spacing %g, %d wall layers\n\n", g.settings.spacing, g.settings.wallLayers);
+    for (const auto& note : op::movedFaceNotes(g)) std::printf("Note: %s\n", note.c_str());
+    if (!op::movedFaceNotes(g).empty()) std::printf("\n");
 }
 
 template <int Dim>

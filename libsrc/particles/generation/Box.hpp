@@ -18,6 +18,10 @@ public:
         return true;
     }
     void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override { lo = lo_, hi = hi_; }
+    bool faces(Vec<Dim>& lo, Vec<Dim>& hi) const override {
+        lo = lo_, hi = hi_;
+        return true;
+    }
 
 private:
     Vec<Dim> lo_, hi_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unordered_set>
 
@@ -185,6 +186,22 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
             auto shape = makeShape<Dim>(rd, ctx);
             Vec<Dim> lo, hi;
             shape->bounds(lo, hi);
+            Vec<Dim> faceLo, faceHi;
+            if (shape->faces(faceLo, faceHi)) {
+                // Where the lattice puts each face: half a spacing beyond the last lattice point on the lower side
+                // of it (the comparison the shapes make: a point at or above lo is inside a box, a tank's wall
+                // below it).
+                info.hasFaces = true;
+                for (int d = 0; d < Dim; ++d) {
+                    const auto below = [&](double face) {
+                        long i = static_cast<long>(std::floor((face - origin[d]) / dx - 0.5)) - 2;
+                        while (origin[d] + (static_cast<double>(i + 1) + 0.5) * dx < face) ++i;
+                        return origin[d] + (static_cast<double>(i) + 1.0) * dx;  // lattice point i's upper face
+                    };
+                    info.givenLo[d] = faceLo[d], info.givenHi[d] = faceHi[d];
+                    info.facesLo[d] = below(faceLo[d]), info.facesHi[d] = below(faceHi[d]);
+                }
+            }
             long ilo[Dim], ihi[Dim], idx[Dim];
             for (int d = 0; d < Dim; ++d) {
                 ilo[d] = static_cast<long>(std::floor((lo[d] - origin[d]) / dx - 0.5)) - 1;
@@ -205,6 +222,12 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
         }
         p.end = points.size();
         info.count = p.end - p.begin;
+        for (int d = 0; d < Dim; ++d) {
+            info.extentLo[d] = std::numeric_limits<double>::max(), info.extentHi[d] = -info.extentLo[d];
+            for (std::size_t i = p.begin; i < p.end; ++i)
+                info.extentLo[d] = std::min(info.extentLo[d], points[i][d] - 0.5 * dx),
+                info.extentHi[d] = std::max(info.extentHi[d], points[i][d] + 0.5 * dx);
+        }
         if (info.count == 0)
             regions.failAt(entry.keyword(), "region '" + info.name + "' holds no particle at spacing " +
                                                 std::to_string(dx) +
@@ -234,6 +257,26 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
 }
 
 template <int Dim>
+std::vector<std::string> movedFaceNotes(const GeneratedParticles<Dim>& g) {
+    std::vector<std::string> notes;
+    const double dx = g.settings.spacing;
+    for (const auto& r : g.regions) {
+        if (!r.hasFaces) continue;
+        for (int d = 0; d < Dim; ++d)
+            for (int side = 0; side < 2; ++side) {
+                const double given = side ? r.givenHi[d] : r.givenLo[d], at = side ? r.facesHi[d] : r.facesLo[d];
+                if (std::abs(at - given) <= 1e-6 * dx) continue;
+                std::ostringstream os;
+                os << "region '" << r.name << "': its " << (side ? "upper " : "lower ") << "xyz"[d] << " face is at "
+                   << at << ", not at the given " << given << " (moved by " << at - given
+                   << " m to the lattice, whose particles sit at origin + (i + 1/2) spacing)";
+                notes.push_back(os.str());
+            }
+    }
+    return notes;
+}
+
+template <int Dim>
 std::string particleInfoDictionary(const GeneratedParticles<Dim>& g) {
     std::ostringstream os;
     os.precision(17);
@@ -256,6 +299,8 @@ template GeneratedParticles<2> generateParticles<2>(const Dictionary&, const std
                                                     const PointLoader&);
 template GeneratedParticles<3> generateParticles<3>(const Dictionary&, const std::filesystem::path&,
                                                     const PointLoader&);
+template std::vector<std::string> movedFaceNotes<2>(const GeneratedParticles<2>&);
+template std::vector<std::string> movedFaceNotes<3>(const GeneratedParticles<3>&);
 template std::string particleInfoDictionary<2>(const GeneratedParticles<2>&);
 template std::string particleInfoDictionary<3>(const GeneratedParticles<3>&);
 

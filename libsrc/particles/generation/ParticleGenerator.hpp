@@ -30,6 +30,13 @@ struct RegionInfo {
     ParticleKind kind = ParticleKind::fluid;
     std::string material;
     std::size_t count = 0;
+    // Where its particles reach: the lowest and highest centres -/+ spacing/2 on each axis.
+    std::array<double, 3> extentLo{}, extentHi{};
+    // For a box or a tank: the faces the dictionary gives and where the lattice puts them (a box's outermost
+    // particles' outer faces, a tank's innermost wall particles' inner faces), which differ when a face is not on
+    // a lattice plane (origin + i spacing).
+    bool hasFaces = false;
+    std::array<double, 3> givenLo{}, givenHi{}, facesLo{}, facesHi{};
 };
 
 struct GeneratorSettings {
@@ -58,6 +65,11 @@ std::vector<std::array<double, 3>> loadCsvPoints(const std::filesystem::path& fi
 template <int Dim>
 GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::filesystem::path& caseDir,
                                           const PointLoader& vtkLoader = {});
+
+// One line per box or tank face that the lattice moved by more than 1e-6 spacing from where the dictionary puts it
+// (with both positions), for genParticles to print.
+template <int Dim>
+std::vector<std::string> movedFaceNotes(const GeneratedParticles<Dim>& g);
 
 // The constant/particles/particleInfo dictionary text: dimension, spacing, and per region its index, kind,
 // material and count. Solvers read it to map regions to materials.

@@ -17,6 +17,9 @@ public:
     virtual bool contains(const Vec<Dim>& p) const = 0;
     // An axis-aligned box that holds the shape (used to bound the lattice scan).
     virtual void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const = 0;
+    // The axis-aligned faces the dictionary gives, where a shape has them (a box's sides, a tank's inner walls):
+    // the generator reports where the lattice puts them.
+    virtual bool faces(Vec<Dim>& /*lo*/, Vec<Dim>& /*hi*/) const { return false; }
 };
 
 // Shapes are constructed from their dictionary and the lattice spacing (a tank needs it for its wall layers).

@@ -36,6 +36,10 @@ public:
         return !inside;
     }
     void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override { lo = outerLo_, hi = outerHi_; }
+    bool faces(Vec<Dim>& lo, Vec<Dim>& hi) const override {  // the walls' inner faces
+        lo = lo_, hi = hi_;
+        return true;
+    }
 
 private:
     Vec<Dim> lo_, hi_, outerLo_, outerHi_;

@@ -119,3 +119,31 @@ TEST_CASE("the annotated genParticlesDict users copy is valid", "[generator]") {
     const double holeArea = M_PI * 0.01;
     CHECK(g.particles.count(ParticleKind::fluid) == Approx((2.0 - holeArea) / 1e-4).epsilon(0.002));
 }
+
+TEST_CASE("the generator says where the lattice puts a face the dictionary gives off a lattice plane", "[generator]") {
+    // Lattice points at (i + 1/2) 0.02: a box from 2.25 (a lattice point: taken, its face at 2.24) to 2.75 (a
+    // lattice point: left out, the face at 2.74), a box on lattice planes (2.26, 2.74), and a tank whose length
+    // 1.01 is not a whole number of spacings (its right wall's inner face at 1.0).
+    const auto g = generate<2>(R"(
+        dimension 2; spacing 0.02; wallLayers 2;
+        regions {
+            offLattice { type box; kind solid; min (2.25 0.36); max (2.75 0.46); }
+            onLattice  { type box; kind fluid; min (2.26 0.6); max (2.74 0.7); }
+            walls      { type tank; kind wall; min (0 0); max (1.01 0.5); }
+        })");
+    REQUIRE(g.regions.size() == 3);
+    const auto& off = g.regions[0];
+    CHECK(off.facesLo[0] == Approx(2.24));
+    CHECK(off.facesHi[0] == Approx(2.74));
+    CHECK(off.extentLo[0] == Approx(2.24));  // the particles agree: centres 2.25 .. 2.73
+    CHECK(off.extentHi[0] == Approx(2.74));
+    CHECK(off.facesLo[1] == Approx(0.36));
+    CHECK(g.regions[2].facesHi[0] == Approx(1.0));
+    const auto notes = op::movedFaceNotes(g);
+    REQUIRE(notes.size() == 3);  // offLattice's two x faces, the tank's right wall
+    CHECK_THAT(notes[0], Catch::Contains("'offLattice'") && Catch::Contains("lower x face is at 2.24") &&
+                             Catch::Contains("given 2.25"));
+    CHECK_THAT(notes[1], Catch::Contains("upper x face is at 2.74"));
+    CHECK_THAT(notes[2], Catch::Contains("'walls'") && Catch::Contains("upper x face is at 1") &&
+                             Catch::Contains("given 1.01"));
+}
