@@ -2,7 +2,8 @@
 // The time loop every SPH solver's main runs (deltaSphFluid, sphSolidFoam, fsiCoupled), once the case is read
 // and the solver built:
 //   describe the solver; print the stable time step at the start; stop there with -dryRun (nothing written);
-//   start the function objects; then each step: dt (the solver's stable step with adjustTimeStep, else deltaT),
+//   start the function objects; then each step: dt (the solver's stable step with adjustTimeStep, else deltaT; a
+//   stable step collapsing under minDeltaTRatio of the first stops the run: StepCollapseGuard.hpp),
 //   advance, the Courant numbers (if the solver reports them), the function objects, a write at write times, the
 //   progress line; at the end the throughput line.
 // A solver provides
@@ -32,6 +33,7 @@
 #include "core/app/Log.hpp"
 #include "core/time/Time.hpp"
 #include "functionObjects/FunctionObject.hpp"
+#include "functionObjects/StepCollapseGuard.hpp"
 #include "io/case/CaseWriter.hpp"
 
 namespace op {
@@ -71,8 +73,15 @@ int runSphTimeLoop(const CommandLine& cmd, Time& time, Solver& solver) {
 
     std::cout << "\nStarting time loop\n\n";
     RunMonitor monitor(std::cout, time.startTime(), time.endTime(), 10.0, controls.log);
+    StepCollapseGuard guard(controls.adjustTimeStep ? controls.minDeltaTRatio : 0.0);
     while (time.run()) {
-        time.setDeltaT(controls.adjustTimeStep ? solver.stableDeltaT(controls.maxCo) : controls.deltaT);
+        if (controls.adjustTimeStep) {
+            const double stable = solver.stableDeltaT(controls.maxCo);
+            guard.check(stable, time.value());
+            time.setDeltaT(stable);
+        } else {
+            time.setDeltaT(controls.deltaT);
+        }
         const double t0 = time.value();
         ++time;
         monitor.timeStep(time.value(), time.deltaT(), controls.adjustTimeStep);

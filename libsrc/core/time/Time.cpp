@@ -55,6 +55,7 @@ TimeControls TimeControls::read(const Dictionary& d) {
     c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", false);
     c.maxCo = d.getOrDefault<double>("maxCo", 1.0, greaterThan(0));
     c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", 1e300, greaterThan(0));
+    c.minDeltaTRatio = d.getOrDefault<double>("minDeltaTRatio", 1e-3, between(0, 1));
     c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
     if (d.getChoice("logControl", {"timeStep", "runTime"}, "timeStep") == "runTime") {
         c.log.seconds = d.get<double>("logInterval", greaterThan(0));

@@ -3,7 +3,9 @@
 // startFrom, startTime, stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat,
 // writePrecision, timeFormat, timePrecision, adjustTimeStep, maxCo, maxDeltaT, runTimeModifiable, functions;
 // and logControl timeStep | runTime with logInterval (how often the per-step block is printed: every logInterval
-// steps, default 1, or every logInterval seconds of simulated time; the first and last steps always).
+// steps, default 1, or every logInterval seconds of simulated time; the first and last steps always), and
+// minDeltaTRatio (SPH solvers with adjustTimeStep: a stable step under this fraction of the run's first one stops the
+// run, default 1e-3, 0 off: functionObjects/StepCollapseGuard.hpp).
 //
 // A solver's loop reads:
 //   op::Time time(cmd.caseDir());
@@ -46,6 +48,7 @@ struct TimeControls {
     bool adjustTimeStep = false;
     double maxCo = 1.0;
     double maxDeltaT = 1e300;
+    double minDeltaTRatio = 1e-3;  // with adjustTimeStep: a stable step under this fraction of the first stops the run
     bool runTimeModifiable = true;
     LogInterval log;
     std::string application;
