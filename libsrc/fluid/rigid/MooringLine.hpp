@@ -47,7 +47,9 @@ MooringLine<Dim> readMooringLine(const Dictionary& md, const Vec<Dim>& gravity) 
     const Vec<Dim> anchor = md.get<Vec<Dim>>("anchor");
     line.fairlead = md.get<Vec<Dim>>("fairlead");
     if (line.catenary) {
-        if (gravity.norm() == 0) md.failAt("type", "a catenary line hangs under gravity: constant/g is zero");
+        if (gravity.norm() == 0)
+            md.failAt("type", "a catenary line hangs under gravity, and there is none here (constant/g is zero, or "
+                              "the solver has no gravity: sphSolidFoam); use type linearSpring");
         CatenaryLine<Dim>& c = line.hangingLine;
         c.anchor = anchor;
         c.fairlead = line.fairlead;
