@@ -45,8 +45,9 @@ void report(const op::GeneratedParticles<Dim>& g) {
         first = false;
     }
     std::printf("), spacing %g, %d wall layers\n\n", g.settings.spacing, g.settings.wallLayers);
-    for (const auto& note : op::movedFaceNotes(g)) std::printf("Note: %s\n", note.c_str());
-    if (!op::movedFaceNotes(g).empty()) std::printf("\n");
+    const auto notes = op::movedFaceNotes(g);
+    for (const auto& note : notes) std::printf("Note: %s\n", note.c_str());
+    if (!notes.empty()) std::printf("\n");
 }
 
 template <int Dim>
