@@ -46,8 +46,8 @@ tutorial_variant(vortexPlate heavingPlate "KC sweep" KcSweep -kcSweep 10000)
 tutorial_variant(vortexPlate heavingPlate "hard case" HardCase -hardCase 0)
 tutorial_variant(vortexPlate heavingPlate "roll with shedding" Roll -roll 1000)
 
-# The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long" (ctest -LE long
-# leaves them out). irregularWaves needs 30 peak periods of an irregular sea: 258 s on one idle thread;
+# The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long": ./Alltest (ctest -LE
+# long) leaves them out, ./Alltest -long runs them. irregularWaves needs 30 peak periods of an irregular sea: 258 s on one idle thread;
 # mooredSubmergedBody runs its case and three variants (237 s in CI's two lanes on 2026-12-24); heavingPlate's KC
 # sweep five vortex runs to T* = 8 (576 s).
 set_tests_properties("tutorial: deltaSphFluid/irregularWaves" "tutorial: deltaSphFluid/mooredSubmergedBody"
