@@ -46,10 +46,10 @@ tutorial_variant(vortexPlate heavingPlate "KC sweep" KcSweep -kcSweep 10000)
 tutorial_variant(vortexPlate heavingPlate "hard case" HardCase -hardCase 0)
 tutorial_variant(vortexPlate heavingPlate "roll with shedding" Roll -roll 1000)
 
-# The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long": ./Alltest (ctest -LE
-# long) leaves them out, ./Alltest -long runs them. irregularWaves needs 30 peak periods of an irregular sea: 258 s on one idle thread;
-# mooredSubmergedBody runs its case and three variants (237 s in CI's two lanes on 2026-12-24); heavingPlate's KC
-# sweep five vortex runs to T* = 8 (576 s).
+# The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long": ./Alltest
+# (ctest -LE long) leaves them out, ./Alltest -long runs them. irregularWaves needs 30 peak periods of an irregular
+# sea: 258 s on one idle thread; mooredSubmergedBody runs its case and three variants (237 s in CI's two lanes on
+# 2026-12-24); heavingPlate's KC sweep five vortex runs to T* = 8 (537 s on one idle core, 257 s of it KC = 20).
 set_tests_properties("tutorial: deltaSphFluid/irregularWaves" "tutorial: deltaSphFluid/mooredSubmergedBody"
                      "tutorial: vortexPlate/heavingPlate KC sweep" PROPERTIES LABELS "tutorial;validation;long")
 
