@@ -16,6 +16,8 @@ set(OP_TEST_DEPS_fluid core particles io functionObjects fluid)
 set(OP_TEST_DEPS_solid core particles io functionObjects solid)
 set(OP_TEST_DEPS_vortex core particles io functionObjects vortex)
 set(OP_TEST_DEPS_fsi core particles io functionObjects fluid solid fsi)
+# The key reference's tests see every module's descriptions.
+set(OP_TEST_DEPS_reference core particles io functionObjects fluid solid vortex fsi)
 
 # One Catch2 executable from a module's sources in `folder`, linked with the module and what it needs, its test
 # cases discovered as ctest tests named "<prefix><case>" with `label`.
@@ -40,7 +42,7 @@ function(op_add_catch_tests exe module folder prefix label)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(module core particles io functionObjects fluid solid vortex fsi)
+foreach(module core particles io functionObjects fluid solid vortex fsi reference)
   op_add_catch_tests(unit_${module} ${module} unit/${module} "${module}: " fast)
 endforeach()
 

@@ -104,3 +104,9 @@ if(TARGET deltaSphFluid)
                        LABELS "fast"
                        ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")
 endif()
+
+# docs/keys/ and etc/caseDicts/annotated/ are what the applications' -doc prints from the descriptions in the code.
+add_test(NAME "the committed key reference is the one the code describes"
+         COMMAND sh ${CMAKE_SOURCE_DIR}/bin/opKeyReference -check)
+set_tests_properties("the committed key reference is the one the code describes" PROPERTIES LABELS "fast"
+                     ENVIRONMENT "OCEANPARTICLES_DIR=${CMAKE_SOURCE_DIR};PATH=${app_path}:${CMAKE_SOURCE_DIR}/bin:$ENV{PATH}")

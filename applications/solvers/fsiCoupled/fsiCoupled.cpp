@@ -67,6 +67,14 @@ int solve(const op::CommandLine& cmd, double dx) {
 
 int run(int argc, char** argv) {
     op::CommandLine cmd("fsiCoupled", "Delta-SPH fluid on SPH elastic-plastic structures, coupled.");
+    std::vector<std::string> functionObjects;  // "solidFunctions: " before the solid's types
+    for (const std::string& n : op::FunctionObjectRegistry<op::FluidScene<2>>::names()) functionObjects.push_back(n);
+    for (const std::string& n : op::FunctionObjectRegistry<op::SolidScene<2>>::names())
+        functionObjects.push_back("solidFunctions: " + n);
+    cmd.addListing("listFunctionObjects",
+                   "print the types of function object controlDict's functions { } (fluid) and solidFunctions { } "
+                   "(solid) can hold",
+                   functionObjects);
     if (!cmd.parse(argc, argv)) return 0;
     op::printBanner(std::cout, cmd);
     int dimension = 2;

@@ -7,6 +7,7 @@
 #include "core/app/CommandLine.hpp"
 #include "core/app/Log.hpp"
 #include "core/dictionary/Dictionary.hpp"
+#include "core/time/Time.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/case/CaseWriter.hpp"
 #include "io/vtk/VtpReader.hpp"
@@ -100,8 +101,8 @@ int run(int argc, char** argv) {
     const auto controlDict = cmd.caseDir() / "system" / "controlDict";
     if (std::filesystem::is_regular_file(controlDict)) {
         const auto cd = op::Dictionary::fromFile(controlDict);
-        format = op::vtpFormat(cd.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "binary",
-                               cd.getOrDefault<bool>("writeCompression", true));
+        const op::KeyReference& keys = op::controlDictKeys();
+        format = op::vtpFormat(keys.choice(cd, "writeFormat") == "binary", keys.get<bool>(cd, "writeCompression"));
     }
     return op::readDimension(dict) == 2 ? generate<2>(cmd, dict, format) : generate<3>(cmd, dict, format);
 }

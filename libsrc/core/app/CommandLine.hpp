@@ -1,5 +1,5 @@
 #pragma once
-// The command line every application shares: -case DIR, -help, -dry-run, -threads N, -noFunctionObjects and the
+// The command line every application shares: -case DIR, -help, -doc [NAME], -dry-run, -threads N, -noFunctionObjects and the
 // reserved -parallel, plus options an application adds. Single-dash long options as OpenFOAM users type them;
 // the double-dash form is accepted too.
 #include <filesystem>
@@ -17,6 +17,8 @@ public:
     // Application-specific options, declared before parse().
     void addFlag(const std::string& name, const std::string& help);
     void addOption(const std::string& name, const std::string& valueName, const std::string& help);
+    // A flag that prints names and exits, as -listFunctionObjects prints the function objects' types.
+    void addListing(const std::string& name, const std::string& help, std::vector<std::string> names);
     // Positional arguments (e.g. a file name); `required` of them must be given.
     void addArgument(const std::string& name, const std::string& help, bool required = true);
 
@@ -37,6 +39,7 @@ public:
     std::string usage() const;
 
 private:
+    void printKeyReference(const std::string& name) const;  // -doc [NAME]
     struct OptionSpec {
         std::string name, valueName, help;
         bool isFlag;
@@ -48,6 +51,7 @@ private:
     std::string executable_, description_;
     std::vector<OptionSpec> specs_;
     std::vector<ArgumentSpec> argSpecs_;
+    std::map<std::string, std::vector<std::string>> listings_;
     std::map<std::string, std::string> values_;
     std::map<std::string, std::string> arguments_;
     std::filesystem::path caseDir_;

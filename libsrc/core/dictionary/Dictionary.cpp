@@ -231,6 +231,10 @@ const Dictionary* Dictionary::header() const {
     return impl_->header.get();
 }
 
+std::vector<std::string> Dictionary::requestedKeys() const {
+    return {impl_->requested.begin(), impl_->requested.end()};
+}
+
 const Entry* Dictionary::lookupIfPresent(const std::string& key) const {
     impl_->requested.insert(key);
     const Entry* e = findEntry(key);

@@ -101,6 +101,7 @@ public:
     bool isDict(const std::string& key) const;
     const Entry* findEntry(const std::string& key) const;  // exact key, then regex keys (last wins)
     std::vector<std::string> keys() const;                 // in file order
+    std::vector<std::string> requestedKeys() const;        // every key a look-up asked for, present or not
     const std::vector<Entry>& entries() const;
     const Dictionary* parent() const;
     const Dictionary* header() const;  // the FoamFile { } block of a file, if it had one

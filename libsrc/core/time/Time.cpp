@@ -13,12 +13,6 @@ namespace op {
 
 namespace {
 
-template <class E>
-E choice(const Dictionary& d, const std::string& key, const std::vector<std::string>& names, const std::string& def) {
-    const std::string v = d.getChoice(key, names, def);
-    return static_cast<E>(std::find(names.begin(), names.end(), v) - names.begin());
-}
-
 std::string exact(double v) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -29,42 +23,125 @@ double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 
 }  // namespace
 
+const KeyReference& controlDictKeys() {
+    static const KeyReference& reference = KeyReference::add({
+        .name = "controlDict",
+        .file = "system/controlDict",
+        .summary = "Time control, output and function objects, with the keys and meanings OpenFOAM users know",
+        .usedBy = {"deltaSphFluid", "sphSolidFoam", "fsiCoupled", "vortexPlate", "genParticles"},
+        .keys =
+            {
+                {.name = "application", .type = "word", .fallback = "\"\"",
+                 .meaning = "informational: Allrun's getApplication reads it"},
+                {.name = "startFrom", .type = "word", .fallback = "latestTime",
+                 .choices = {"firstTime", "startTime", "latestTime"},
+                 .meaning = "the time folder a run starts from (latestTime: the newest; a restart continues it)"},
+                {.name = "startTime", .type = "scalar", .fallback = "0", .units = "s",
+                 .meaning = "the start time with startFrom startTime"},
+                {.name = "stopAt", .type = "word", .fallback = "endTime",
+                 .choices = {"endTime", "writeNow", "noWriteNow", "nextWrite"},
+                 .meaning = "when the run stops; edit it during a run to stop it at the next step or write"},
+                {.name = "endTime", .type = "scalar", .example = "1", .units = "s",
+                 .meaning = "the time at which the run stops (stopAt endTime)"},
+                {.name = "deltaT", .type = "scalar", .example = "1e-4", .range = greaterThan(0), .units = "s",
+                 .meaning = "the first time step (with adjustTimeStep) or the fixed one"},
+                {.name = "writeControl", .type = "word", .fallback = "timeStep",
+                 .choices = {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"},
+                 .meaning = "what writeInterval counts: steps, simulated seconds (adjustableRunTime shortens the "
+                            "step to land on each write time), wall-clock or CPU seconds"},
+                {.name = "writeInterval", .type = "scalar", .example = "100", .range = greaterThan(0),
+                 .units = "s or steps",
+                 .meaning = "between writes: a whole number of steps (>= 1) with writeControl timeStep, seconds "
+                            "otherwise"},
+                {.name = "writeFrequency", .type = "scalar", .meaning = "read when writeInterval is absent",
+                 .aliasOf = "writeInterval"},
+                {.name = "purgeWrite", .type = "integer", .fallback = "0", .range = atLeast(0),
+                 .meaning = "keep only the newest N time folders (0: keep all)"},
+                {.name = "writeFormat", .type = "word", .fallback = "binary", .choices = {"ascii", "binary"},
+                 .meaning = "VTK arrays as binary (exact doubles) or as text"},
+                {.name = "writeCompression", .type = "switch", .fallback = "on",
+                 .meaning = "binary .vtp arrays compressed by zlib (VTK's own format: ParaView reads it; values "
+                            "exact; ascii output is never compressed)"},
+                {.name = "writePrecision", .type = "integer", .fallback = "6", .range = between(1, 17),
+                 .meaning = "digits of ascii output"},
+                {.name = "timeFormat", .type = "word", .fallback = "general",
+                 .choices = {"general", "fixed", "scientific"}, .meaning = "how time folders are named"},
+                {.name = "timePrecision", .type = "integer", .fallback = "6", .range = between(1, 17),
+                 .meaning = "digits of time-folder names; grows by itself where two names would collide"},
+                {.name = "adjustTimeStep", .type = "switch", .fallback = "off",
+                 .meaning = "the time step from the solver's stability limits and maxCo, at most maxDeltaT"},
+                {.name = "maxCo", .type = "scalar", .fallback = "1", .range = greaterThan(0), .units = "-",
+                 .meaning = "Courant number limit with adjustTimeStep (SPH solvers: acoustic, c0 + |u|)"},
+                {.name = "maxDeltaT", .type = "scalar", .fallback = "1e300", .range = greaterThan(0), .units = "s",
+                 .meaning = "largest time step with adjustTimeStep (1e300: no limit)"},
+                {.name = "minDeltaTRatio", .type = "scalar", .fallback = "1e-3", .range = between(0, 1),
+                 .units = "-",
+                 .meaning = "SPH solvers with adjustTimeStep: a stable step under this fraction of the run's "
+                            "first one stops the run (a diverging state or a trapped particle); 0: no check"},
+                {.name = "runTimeModifiable", .type = "switch", .fallback = "on",
+                 .meaning = "re-read this file at write times"},
+                {.name = "logControl", .type = "word", .fallback = "timeStep", .choices = {"timeStep", "runTime"},
+                 .meaning = "what logInterval counts for the per-step block of the log (Time =, deltaT =, "
+                            "Courant Number, ExecutionTime =)"},
+                {.name = "logInterval", .type = "scalar", .fallback = "1", .range = greaterThan(0),
+                 .units = "steps or s",
+                 .meaning = "the per-step block every N steps (logControl timeStep: a whole number) or every T "
+                            "seconds of simulated time (logControl runTime: then required); the first and last "
+                            "steps always"},
+                {.name = "functions", .type = "dictionary",
+                 .fallback = "{}",
+                 .meaning = "function objects, each a sub-dictionary with its type, run after each step "
+                            "(-noFunctionObjects: none); -listFunctionObjects names them"},
+                {.name = "solidFunctions", .type = "dictionary", .fallback = "{}",
+                 .meaning = "fsiCoupled: the function objects of the solid (the solid's own kinds), as functions"},
+            },
+        .reader = [](const Dictionary& d) { (void)TimeControls::read(d); },
+    });
+    return reference;
+}
+
+namespace {
+
+const KeyReference& registeredControlDictKeys = controlDictKeys();
+
+}  // namespace
+
 TimeControls TimeControls::read(const Dictionary& d) {
+    const KeyReference& keys = controlDictKeys();
     TimeControls c;
-    c.application = d.getOrDefault<std::string>("application", "");
-    c.startFrom = choice<StartFrom>(d, "startFrom", {"firstTime", "startTime", "latestTime"}, "latestTime");
-    c.startTime = d.getOrDefault<double>("startTime", 0.0);
-    c.stopAt = choice<StopAt>(d, "stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
-    c.endTime = d.get<double>("endTime");
-    c.deltaT = d.get<double>("deltaT", greaterThan(0));
-    c.writeControl = choice<WriteControl>(
-        d, "writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"}, "timeStep");
+    c.application = keys.get<std::string>(d, "application");
+    c.startFrom = keys.choiceIndex<StartFrom>(d, "startFrom");
+    c.startTime = keys.get<double>(d, "startTime");
+    c.stopAt = keys.choiceIndex<StopAt>(d, "stopAt");
+    c.endTime = keys.get<double>(d, "endTime");
+    c.deltaT = keys.get<double>(d, "deltaT");
+    c.writeControl = keys.choiceIndex<WriteControl>(d, "writeControl");
     const std::string intervalKey = d.found("writeInterval") || !d.found("writeFrequency") ? "writeInterval" : "writeFrequency";
     if (c.writeControl == WriteControl::timeStep) {
-        c.writeInterval = static_cast<double>(d.get<long>(intervalKey, atLeast(1)));
+        c.writeInterval = static_cast<double>(keys.require<long>(d, intervalKey, atLeast(1)));
     } else {
-        c.writeInterval = d.get<double>(intervalKey, greaterThan(0));
+        c.writeInterval = keys.require<double>(d, intervalKey, greaterThan(0));
     }
-    c.purgeWrite = d.getOrDefault<int>("purgeWrite", 0, atLeast(0));
-    c.binary = d.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "binary";
-    c.writePrecision = d.getOrDefault<int>("writePrecision", 6, between(1, 17));
-    c.compress = d.getOrDefault<bool>("writeCompression", true);  // zlib inside the binary .vtp (VtpWriter.hpp)
-    c.timeFormat = choice<TimeFormat>(d, "timeFormat", {"general", "fixed", "scientific"}, "general");
-    c.timePrecision = d.getOrDefault<int>("timePrecision", 6, between(1, 17));
-    c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", false);
-    c.maxCo = d.getOrDefault<double>("maxCo", 1.0, greaterThan(0));
-    c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", 1e300, greaterThan(0));
-    c.minDeltaTRatio = d.getOrDefault<double>("minDeltaTRatio", 1e-3, between(0, 1));
-    c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
-    if (d.getChoice("logControl", {"timeStep", "runTime"}, "timeStep") == "runTime") {
-        c.log.seconds = d.get<double>("logInterval", greaterThan(0));
+    c.purgeWrite = keys.get<int>(d, "purgeWrite");
+    c.binary = keys.choice(d, "writeFormat") == "binary";
+    c.writePrecision = keys.get<int>(d, "writePrecision");
+    c.compress = keys.get<bool>(d, "writeCompression");  // zlib inside the binary .vtp (VtpWriter.hpp)
+    c.timeFormat = keys.choiceIndex<TimeFormat>(d, "timeFormat");
+    c.timePrecision = keys.get<int>(d, "timePrecision");
+    c.adjustTimeStep = keys.get<bool>(d, "adjustTimeStep");
+    c.maxCo = keys.get<double>(d, "maxCo");
+    c.maxDeltaT = keys.get<double>(d, "maxDeltaT");
+    c.minDeltaTRatio = keys.get<double>(d, "minDeltaTRatio");
+    c.runTimeModifiable = keys.get<bool>(d, "runTimeModifiable");
+    if (keys.choice(d, "logControl") == "runTime") {
+        c.log.seconds = keys.require<double>(d, "logInterval", greaterThan(0));
     } else {
-        c.log.steps = d.getOrDefault<long>("logInterval", 1, atLeast(1));
+        c.log.steps = keys.get<long>(d, "logInterval", atLeast(1));
     }
     if (c.stopAt == StopAt::endTime && c.endTime < c.startTime && c.startFrom == StartFrom::startTime)
         d.failAt("endTime", "endTime " + exact(c.endTime) + " is before startTime " + exact(c.startTime));
-    d.markUsed("functions");
-    d.markUsed("solidFunctions");
+    keys.markUsed(d, "functions");
+    keys.markUsed(d, "solidFunctions");
     d.checkUnused({"FoamFile", "functions", "solidFunctions"});
     return c;
 }

@@ -1,12 +1,7 @@
 #pragma once
-// Simulation time and its control by system/controlDict, with the keys and meanings OpenFOAM users know:
-// startFrom, startTime, stopAt, endTime, deltaT, writeControl, writeInterval, purgeWrite, writeFormat,
-// writeCompression (on: zlib inside binary .vtp files, the default), writePrecision, timeFormat, timePrecision,
-// adjustTimeStep, maxCo, maxDeltaT, runTimeModifiable, functions;
-// and logControl timeStep | runTime with logInterval (how often the per-step block is printed: every logInterval
-// steps, default 1, or every logInterval seconds of simulated time; the first and last steps always), and
-// minDeltaTRatio (SPH solvers with adjustTimeStep: a stable step under this fraction of the run's first one stops the
-// run, default 1e-3, 0 off: functionObjects/StepCollapseGuard.hpp).
+// Simulation time and its control by system/controlDict, with the keys and meanings OpenFOAM users know: each key is
+// described in controlDictKeys() (Time.cpp), which `-doc controlDict` prints and etc/caseDicts/annotated/controlDict
+// holds; minDeltaTRatio is applied by functionObjects/StepCollapseGuard.hpp.
 //
 // A solver's loop reads:
 //   op::Time time(cmd.caseDir());
@@ -24,6 +19,7 @@
 
 #include "core/app/LogInterval.hpp"
 #include "core/dictionary/Dictionary.hpp"
+#include "core/dictionary/KeyReference.hpp"
 
 namespace op {
 
@@ -60,6 +56,9 @@ struct TimeControls {
     // beside its fluid refuses solidFunctions: functionObjects/SphTimeLoop.hpp).
     static TimeControls read(const Dictionary& controlDict);
 };
+
+// The description of every controlDict key, by which TimeControls::read reads them.
+const KeyReference& controlDictKeys();
 
 // Formats a time as OpenFOAM names its folders: std::ostream with the given floatfield and precision.
 std::string formatTimeName(double t, TimeFormat format, int precision);

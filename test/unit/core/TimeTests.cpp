@@ -189,11 +189,13 @@ TEST_CASE("startFrom latestTime picks the newest numeric folder", "[time]") {
     CHECK(time.startTimeName() == "2");
 }
 
-TEST_CASE("the annotated controlDict users copy is valid", "[time]") {
+TEST_CASE("the annotated controlDict users copy runs a case with the defaults it shows", "[time]") {
     const auto dir = freshCase("annotated");
     fs::copy_file(fs::path(OP_SOURCE_DIR) / "etc" / "caseDicts" / "annotated" / "controlDict", dir / "system" / "controlDict");
     Time time(dir);
-    CHECK(time.controls().writeControl == WriteControl::adjustableRunTime);
-    CHECK(time.controls().maxCo == 0.2);
-    CHECK(time.functions().found("stats"));
+    CHECK(time.controls().writeControl == WriteControl::timeStep);
+    CHECK(time.controls().writeInterval == 100);
+    CHECK(time.controls().maxCo == 1.0);
+    CHECK(time.controls().compress);
+    CHECK(time.functions().entries().empty());
 }

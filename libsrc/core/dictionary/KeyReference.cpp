@@ -1,0 +1,196 @@
+#include "core/dictionary/KeyReference.hpp"
+
+#include <algorithm>
+#include <list>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/Error.hpp"
+
+namespace op {
+
+namespace {
+
+struct Registry {
+    std::list<KeyReference> references;  // a list: add() hands out references that must stay valid
+    std::vector<const KeyReference*> sorted;
+};
+
+Registry& registry() {
+    static Registry instance;
+    return instance;
+}
+
+bool required(const KeyDescription& k) {
+    return k.fallback.empty() && k.aliasOf.empty();
+}
+
+// The fallback text read as a T, by the same parser a case's dictionary goes through.
+template <class T>
+T parsed(const KeyReference& ref, const KeyDescription& k) {
+    const Dictionary d = Dictionary::fromString(k.name + " " + k.fallback + ";", "the key reference " + ref.name);
+    return d.get<T>(k.name);
+}
+
+std::string comment(const KeyDescription& k) {
+    std::string c;
+    if (!k.units.empty() && k.units != "-") c += "[" + k.units + "] ";
+    if (required(k)) c += "required: ";
+    c += k.meaning;
+    if (!k.choices.empty()) {
+        std::string list;
+        for (const std::string& choice : k.choices) list += (list.empty() ? "" : " | ") + choice;
+        c += " (" + list + ")";
+    }
+    if (k.range) c += " (" + k.range->describe() + ")";
+    return c;
+}
+
+// `text` split into lines of at most `width` characters at spaces.
+std::vector<std::string> wrapped(const std::string& text, std::size_t width) {
+    std::vector<std::string> lines{""};
+    std::istringstream words(text);
+    for (std::string w; words >> w;) {
+        if (!lines.back().empty() && lines.back().size() + 1 + w.size() > width) lines.emplace_back();
+        lines.back() += (lines.back().empty() ? "" : " ") + w;
+    }
+    return lines;
+}
+
+std::string padded(const std::string& s, std::size_t width) {
+    return s.size() < width ? s + std::string(width - s.size(), ' ') : s + " ";
+}
+
+}  // namespace
+
+const KeyReference& KeyReference::add(KeyReference reference) {
+    Registry& r = registry();
+    for (const KeyReference* other : r.sorted)
+        if (other->name == reference.name) throw std::logic_error("key reference '" + reference.name + "' added twice");
+    r.references.push_back(std::move(reference));
+    r.sorted.push_back(&r.references.back());
+    std::sort(r.sorted.begin(), r.sorted.end(), [](auto* a, auto* b) { return a->name < b->name; });
+    return r.references.back();
+}
+
+const std::vector<const KeyReference*>& KeyReference::all() {
+    return registry().sorted;
+}
+
+const KeyReference* KeyReference::find(const std::string& name) {
+    for (const KeyReference* r : all())
+        if (r->name == name) return r;
+    return nullptr;
+}
+
+const KeyDescription& KeyReference::key(const std::string& key) const {
+    for (const KeyDescription& k : keys)
+        if (k.name == key) return k;
+    throw std::logic_error("key '" + key + "' is read but not described in the key reference " + name);
+}
+
+template <class T>
+T KeyReference::get(const Dictionary& d, const std::string& key) const {
+    const KeyDescription& k = this->key(key);
+    if (required(k)) return k.range ? d.get<T>(key, *k.range) : d.get<T>(key);
+    const T fallback = parsed<T>(*this, k);
+    return k.range ? d.getOrDefault<T>(key, fallback, *k.range) : d.getOrDefault<T>(key, fallback);
+}
+
+template <class T>
+T KeyReference::get(const Dictionary& d, const std::string& key, const Range& range) const {
+    const KeyDescription& k = this->key(key);
+    return required(k) ? d.get<T>(key, range) : d.getOrDefault<T>(key, parsed<T>(*this, k), range);
+}
+
+template <class T>
+T KeyReference::require(const Dictionary& d, const std::string& key, const Range& range) const {
+    (void)this->key(key);
+    return d.get<T>(key, range);
+}
+
+std::string KeyReference::choice(const Dictionary& d, const std::string& key) const {
+    const KeyDescription& k = this->key(key);
+    return required(k) ? d.getChoice(key, k.choices) : d.getChoice(key, k.choices, k.fallback);
+}
+
+void KeyReference::markUsed(const Dictionary& d, const std::string& key) const {
+    (void)this->key(key);
+    d.markUsed(key);
+}
+
+std::string KeyReference::annotated() const {
+    std::ostringstream os;
+    const std::string location = file.substr(0, file.find('/'));
+    const std::string object = file.substr(file.rfind('/') + 1);
+    os << "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+          "  OceanParticles | particle and vortex methods for offshore structures\n"
+          "\\*---------------------------------------------------------------------------*/\n"
+          "FoamFile\n{\n    format      ascii;\n    class       dictionary;\n    location    \""
+       << location << "\";\n    object      " << object
+       << ";\n}\n// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
+    for (const std::string& line :
+         wrapped(summary + ". Every key of " + file + (scope.empty() ? "" : " (" + scope + ")") +
+                     " with its default, generated from the descriptions beside the code that reads them (-doc " +
+                     name + "). Copy into a case and delete what you do not change.",
+                 115))
+        os << "// " << line << "\n";
+    os << "\n";
+    const std::string indent = scope.empty() ? "" : "    ";
+    if (!scope.empty()) os << scope << "\n{\n";
+    for (const KeyDescription& k : keys) {
+        if (!k.aliasOf.empty()) continue;
+        const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes it
+        const std::string value = required(k) ? k.example : k.fallback;
+        const std::string entry = indent + (dictionary ? k.name : padded(k.name, 16) + value + ";");
+        const std::size_t column = std::max<std::size_t>(36, entry.size() + 1);
+        const std::vector<std::string> lines = wrapped(comment(k), 118 - column - 3);
+        os << padded(entry, column) << "// " << lines[0] << "\n";
+        for (std::size_t i = 1; i < lines.size(); ++i) os << std::string(column, ' ') << "//   " << lines[i] << "\n";
+        if (dictionary) os << indent << "{\n" << indent << "}\n";
+    }
+    for (const KeyDescription& k : keys)
+        if (!k.aliasOf.empty()) os << indent << "// " << k.name << ": " << k.meaning << "\n";
+    if (!scope.empty()) os << "}\n";
+    os << "\n// ************************************************************************* //\n";
+    return os.str();
+}
+
+std::string KeyReference::markdown() const {
+    std::ostringstream os;
+    os << "## " << name << "\n\n`" << file << "`" << (scope.empty() ? "" : ", sub-dictionary `" + scope + "`") << ": "
+       << summary << ".\n\n| key | type | default | valid | units | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
+    for (const KeyDescription& k : keys) {
+        std::string valid;
+        for (const std::string& choice : k.choices) valid += (valid.empty() ? "" : " \\| ") + choice;
+        if (k.range) valid += k.range->describe();
+        const std::string fallback = !k.aliasOf.empty() ? "" : required(k) ? "required" : "`" + k.fallback + "`";
+        os << "| `" << k.name << "` | " << k.type << " | " << fallback << " | " << valid << " | " << k.units << " | "
+           << (k.aliasOf.empty() ? "" : "alias of `" + k.aliasOf + "`: ") << k.meaning << " |\n";
+    }
+    return os.str();
+}
+
+std::vector<const KeyReference*> keyReferencesOf(const std::string& application) {
+    std::vector<const KeyReference*> result;
+    for (const KeyReference* r : KeyReference::all())
+        if (std::find(r->usedBy.begin(), r->usedBy.end(), application) != r->usedBy.end()) result.push_back(r);
+    return result;
+}
+
+#define OP_KEY_REFERENCE_INSTANTIATE(T)                                                         \
+    template T KeyReference::get<T>(const Dictionary&, const std::string&) const;               \
+    template T KeyReference::get<T>(const Dictionary&, const std::string&, const Range&) const; \
+    template T KeyReference::require<T>(const Dictionary&, const std::string&, const Range&) const;
+
+OP_KEY_REFERENCE_INSTANTIATE(double)
+OP_KEY_REFERENCE_INSTANTIATE(int)
+OP_KEY_REFERENCE_INSTANTIATE(long)
+OP_KEY_REFERENCE_INSTANTIATE(bool)
+OP_KEY_REFERENCE_INSTANTIATE(std::string)
+OP_KEY_REFERENCE_INSTANTIATE(Vec2)
+OP_KEY_REFERENCE_INSTANTIATE(Vec3)
+OP_KEY_REFERENCE_INSTANTIATE(std::vector<double>)
+OP_KEY_REFERENCE_INSTANTIATE(std::vector<std::string>)
+
+}  // namespace op

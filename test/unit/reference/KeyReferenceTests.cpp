@@ -1,0 +1,93 @@
+// The key reference against the code that reads the keys: each reference's annotated dictionary, generated from its
+// descriptions, is read by the reference's reader; the reader must ask for every key described and for no other.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include "core/dictionary/KeyReference.hpp"
+#include "core/time/Time.hpp"
+
+namespace {
+
+std::set<std::string> described(const op::KeyReference& r) {
+    std::set<std::string> names;
+    for (const op::KeyDescription& k : r.keys)
+        if (k.aliasOf.empty()) names.insert(k.name);
+    return names;
+}
+
+const op::KeyReference example{
+    .name = "exampleDict",
+    .file = "constant/exampleDict",
+    .summary = "a test's dictionary",
+    .keys = {{.name = "length",
+              .type = "scalar",
+              .example = "2",
+              .range = op::greaterThan(0),
+              .units = "m",
+              .meaning = "the length"},
+             {.name = "count", .type = "integer", .fallback = "3", .range = op::atLeast(1), .meaning = "how many"},
+             {.name = "mode", .type = "word", .fallback = "fast", .choices = {"fast", "exact"}, .meaning = "how"}},
+};
+
+}  // namespace
+
+TEST_CASE("every described key is read by its reader, and the reader asks for no key that is not described",
+          "[reference]") {
+    REQUIRE(op::KeyReference::find("controlDict") != nullptr);
+    for (const op::KeyReference* r : op::KeyReference::all()) {
+        INFO("key reference " << r->name);
+        REQUIRE(r->reader);
+        const op::Dictionary file = op::Dictionary::fromString(r->annotated(), r->file);
+        const op::Dictionary& d = r->scope.empty() ? file : file.subDict(r->scope);
+        REQUIRE_NOTHROW(r->reader(d));
+        const std::vector<std::string> asked = d.requestedKeys();
+        const std::set<std::string> names = described(*r);
+        for (const std::string& key : asked) {
+            INFO("asked for " << key);
+            CHECK(std::any_of(r->keys.begin(), r->keys.end(), [&](const auto& k) { return k.name == key; }));
+        }
+        for (const std::string& key : names) {
+            INFO("described " << key);
+            CHECK(std::find(asked.begin(), asked.end(), key) != asked.end());
+        }
+    }
+}
+
+TEST_CASE("a key read through its description takes the described default, range and choices", "[reference]") {
+    const op::Dictionary given = op::Dictionary::fromString("length 1.5; mode exact;", "constant/exampleDict");
+    CHECK(example.get<double>(given, "length") == 1.5);
+    CHECK(example.get<int>(given, "count") == 3);
+    CHECK(example.choice(given, "mode") == "exact");
+    CHECK_THROWS_WITH(example.get<double>(op::Dictionary::fromString("length -1;", "d"), "length"),
+                      Catch::Contains("key 'length'") && Catch::Contains("> 0"));
+    CHECK_THROWS_WITH(example.get<double>(op::Dictionary::fromString("count 2;", "d"), "length"),
+                      Catch::Contains("key 'length'") && Catch::Contains("missing"));
+    CHECK_THROWS_WITH(example.choice(op::Dictionary::fromString("length 1; mode quick;", "d"), "mode"),
+                      Catch::Contains("exact") && Catch::Contains("fast"));
+    CHECK_THROWS_AS(example.get<double>(given, "width"), std::logic_error);  // read but not described
+}
+
+TEST_CASE("the annotated dictionary reads back with every key at its default and documents each", "[reference]") {
+    const std::string text = example.annotated();
+    CHECK_THAT(text, Catch::Contains("[m] required: the length (> 0)"));
+    CHECK_THAT(text, Catch::Contains("(fast | exact)"));
+    const op::Dictionary d = op::Dictionary::fromString(text, "constant/exampleDict");
+    CHECK(d.get<double>("length") == 2);
+    CHECK(d.get<int>("count") == 3);
+    CHECK(d.get<std::string>("mode") == "fast");
+    CHECK_THAT(example.markdown(), Catch::Contains("| `count` | integer | `3` | >= 1 |  | how many |"));
+}
+
+TEST_CASE("controlDict read through its reference keeps OpenFOAM's defaults", "[reference]") {
+    const op::TimeControls c = op::TimeControls::read(
+        op::Dictionary::fromString("endTime 2; deltaT 0.01; writeInterval 5;", "system/controlDict"));
+    CHECK(c.startFrom == op::StartFrom::latestTime);
+    CHECK(c.writeControl == op::WriteControl::timeStep);
+    CHECK(c.writeInterval == 5);
+    CHECK(c.maxCo == 1.0);
+    CHECK(c.binary);
+    CHECK(c.compress);
+    CHECK(c.log.steps == 1);
+}
