@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/dictionary/Dictionary.hpp"
+#include "core/dictionary/KeyReference.hpp"
 #include "fluid/FluidFields.hpp"
 
 namespace op {
@@ -29,22 +30,64 @@ struct DampingZone {
     double exponent = 2;  // n
 };
 
+// The keys of fluidProperties' damping { }, described here beside the code that reads them; fluidPropertiesKeys()
+// (FluidSetup.cpp) holds them with the file's other keys.
+inline std::vector<KeyDescription> dampingZoneKeys() {
+    return {
+        {.name = "damping",
+         .type = "dictionary",
+         .meaning = "wave-absorbing zones at the ends of a flume, each a sub-dictionary named as you like",
+         .optional = true},
+        {.name = "damping/<zone>",
+         .type = "dictionary",
+         .example = "farEnd",
+         .meaning = "the fluid's velocity relaxed towards zero, at a rate growing from start to end"},
+        {.name = "damping/<zone>/start",
+         .type = "vector",
+         .example = "(3 0)",
+         .units = "m",
+         .meaning = "where the zone begins (rate 0)"},
+        {.name = "damping/<zone>/end",
+         .type = "vector",
+         .example = "(4 0)",
+         .units = "m",
+         .meaning = "where the full rate is reached (and holds beyond)"},
+        {.name = "damping/<zone>/strength",
+         .type = "scalar",
+         .example = "10",
+         .range = atLeast(0),
+         .units = "1/s",
+         .meaning = "the full rate beta: u <- u exp(-beta xi^n dt)"},
+        {.name = "damping/<zone>/exponent",
+         .type = "scalar",
+         .fallback = "2",
+         .range = between(0, 10),
+         .units = "-",
+         .meaning = "n, how the rate grows along the zone"},
+    };
+}
+
+const KeyReference& fluidPropertiesKeys();  // FluidSetup.cpp
+
 // The zones of a `damping { }` dictionary (Dim components per point); errors name the file, line and key.
 template <int Dim>
 std::vector<DampingZone> readDampingZones(const Dictionary& damping) {
+    const KeyReference& keys = fluidPropertiesKeys();
     std::vector<DampingZone> zones;
     for (const auto& e : damping.entries()) {
-        if (!e.isDict()) damping.failAt(e.keyword(), "each damping zone is a dictionary { start ...; end ...; strength ...; }");
+        if (!e.isDict())
+            damping.failAt(e.keyword(), "each damping zone is a dictionary { start ...; end ...; strength ...; }");
         damping.markUsed(e.keyword());
         const Dictionary& d = e.dict();
         DampingZone z;
         z.name = e.keyword();
-        const Vec<Dim> s = d.get<Vec<Dim>>("start"), t = d.get<Vec<Dim>>("end");
+        const Vec<Dim> s = keys.get<Vec<Dim>>(d, "damping/<zone>/start"),
+                       t = keys.get<Vec<Dim>>(d, "damping/<zone>/end");
         if ((t - s).norm() == 0) d.failAt("end", "a damping zone's end must differ from its start");
         for (int k = 0; k < Dim; ++k) z.start[k] = s[k], z.end[k] = t[k];
-        z.strength = d.getDimensioned("strength", dimFrequency);
-        if (!(z.strength >= 0) || !std::isfinite(z.strength)) d.failAt("strength", "the damping rate must be >= 0 [1/s]");
-        z.exponent = d.getOrDefault<double>("exponent", 2.0, between(0, 10));
+        z.strength = keys.getDimensioned(d, "damping/<zone>/strength", dimFrequency);
+        if (!std::isfinite(z.strength)) d.failAt("strength", "the damping rate must be finite [1/s]");
+        z.exponent = keys.get<double>(d, "damping/<zone>/exponent");
         d.checkUnused();
         zones.push_back(z);
     }

@@ -22,14 +22,18 @@ Registry& registry() {
 }
 
 bool required(const KeyDescription& k) {
-    return k.fallback.empty() && k.aliasOf.empty();
+    return k.fallback.empty() && k.aliasOf.empty() && !k.optional && k.alternativeTo.empty();
+}
+
+std::string leaf(const std::string& path) {
+    return path.substr(path.rfind('/') + 1);
 }
 
 // The fallback text read as a T, by the same parser a case's dictionary goes through.
 template <class T>
 T parsed(const KeyReference& ref, const KeyDescription& k) {
-    const Dictionary d = Dictionary::fromString(k.name + " " + k.fallback + ";", "the key reference " + ref.name);
-    return d.get<T>(k.name);
+    const Dictionary d = Dictionary::fromString("value " + k.fallback + ";", "the key reference " + ref.name);
+    return d.get<T>("value");
 }
 
 std::string comment(const KeyDescription& k) {
@@ -43,6 +47,9 @@ std::string comment(const KeyDescription& k) {
         c += " (" + list + ")";
     }
     if (k.range) c += " (" + k.range->describe() + ")";
+    if (k.optional) c += " (optional)";
+    if (!k.alternativeTo.empty()) c += " (instead of " + k.alternativeTo + ")";
+    if (!k.onlyWith.empty()) c += " (read with type " + k.onlyWith + ")";
     return c;
 }
 
@@ -92,34 +99,54 @@ const KeyDescription& KeyReference::key(const std::string& key) const {
 template <class T>
 T KeyReference::get(const Dictionary& d, const std::string& key) const {
     const KeyDescription& k = this->key(key);
-    if (required(k)) return k.range ? d.get<T>(key, *k.range) : d.get<T>(key);
+    const std::string name = leaf(key);
+    if (required(k)) return k.range ? d.get<T>(name, *k.range) : d.get<T>(name);
     const T fallback = parsed<T>(*this, k);
-    return k.range ? d.getOrDefault<T>(key, fallback, *k.range) : d.getOrDefault<T>(key, fallback);
+    return k.range ? d.getOrDefault<T>(name, fallback, *k.range) : d.getOrDefault<T>(name, fallback);
 }
 
 template <class T>
 T KeyReference::get(const Dictionary& d, const std::string& key, const Range& range) const {
     const KeyDescription& k = this->key(key);
-    return required(k) ? d.get<T>(key, range) : d.getOrDefault<T>(key, parsed<T>(*this, k), range);
+    return required(k) ? d.get<T>(leaf(key), range) : d.getOrDefault<T>(leaf(key), parsed<T>(*this, k), range);
 }
 
 template <class T>
 T KeyReference::require(const Dictionary& d, const std::string& key, const Range& range) const {
     (void)this->key(key);
-    return d.get<T>(key, range);
+    return d.get<T>(leaf(key), range);
 }
 
 std::string KeyReference::choice(const Dictionary& d, const std::string& key) const {
     const KeyDescription& k = this->key(key);
-    return required(k) ? d.getChoice(key, k.choices) : d.getChoice(key, k.choices, k.fallback);
+    return required(k) ? d.getChoice(leaf(key), k.choices) : d.getChoice(leaf(key), k.choices, k.fallback);
+}
+
+double KeyReference::getDimensioned(const Dictionary& d, const std::string& key, const DimensionSet& dims) const {
+    const KeyDescription& k = this->key(key);
+    const double v = required(k) ? d.getDimensioned(leaf(key), dims)
+                                 : d.getDimensionedOrDefault(leaf(key), dims, parsed<double>(*this, k));
+    if (k.range && !k.range->contains(v))
+        d.failAt(leaf(key), "the value " + std::to_string(v) + " is out of range: it must be " + k.range->describe());
+    return v;
+}
+
+const Dictionary& KeyReference::subDict(const Dictionary& d, const std::string& key) const {
+    (void)this->key(key);
+    return d.subDict(leaf(key));
+}
+
+const Dictionary* KeyReference::subDictPtr(const Dictionary& d, const std::string& key) const {
+    (void)this->key(key);
+    return d.subDictPtr(leaf(key));
 }
 
 void KeyReference::markUsed(const Dictionary& d, const std::string& key) const {
     (void)this->key(key);
-    d.markUsed(key);
+    d.markUsed(leaf(key));
 }
 
-std::string KeyReference::annotated() const {
+std::string KeyReference::annotated(bool withOptional) const {
     std::ostringstream os;
     const std::string location = file.substr(0, file.find('/'));
     const std::string object = file.substr(file.rfind('/') + 1);
@@ -136,24 +163,51 @@ std::string KeyReference::annotated() const {
                  115))
         os << "// " << line << "\n";
     os << "\n";
-    const std::string indent = scope.empty() ? "" : "    ";
-    if (!scope.empty()) os << scope << "\n{\n";
+    if (scope.empty()) {
+        writeKeys(os, "", "", withOptional);
+    } else {
+        os << scope << "\n{\n";
+        writeKeys(os, "", "    ", withOptional);
+        os << "}\n";
+    }
+    os << "\n// ************************************************************************* //\n";
+    return os.str();
+}
+
+// The keys directly under `prefix` ("" or "kernel/"), sub-dictionaries with their keys inside their braces.
+void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const std::string& indent,
+                             bool withOptional) const {
     for (const KeyDescription& k : keys) {
-        if (!k.aliasOf.empty()) continue;
-        const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes it
-        const std::string value = required(k) ? k.example : k.fallback;
-        const std::string entry = indent + (dictionary ? k.name : padded(k.name, 16) + value + ";");
+        if (k.name.size() <= prefix.size() || k.name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string name = k.name.substr(prefix.size());
+        if (name.find('/') != std::string::npos) continue;
+        if (!k.aliasOf.empty()) {
+            os << indent << "// " << name << ": " << k.meaning << " (instead of " << k.aliasOf << ")\n";
+            continue;
+        }
+        const bool commented = !k.alternativeTo.empty() || ((k.optional || !k.onlyWith.empty()) && !withOptional);
+        const std::string lead = indent + (commented ? "// " : "");
+        const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes them
+        std::string value = required(k) ? k.example : k.fallback;
+        if (name == "type" && withOptional)  // the type that the keys read only with it need
+            for (const KeyDescription& sibling : keys)
+                if (!sibling.onlyWith.empty() && sibling.name.compare(0, prefix.size(), prefix) == 0 &&
+                    sibling.name.find('/', prefix.size()) == std::string::npos)
+                    value = sibling.onlyWith;
+        const std::string shown = name.front() == '<' ? k.example : name;  // a name the user chooses
+        const std::string entry = lead + (dictionary ? shown : padded(shown, 16) + value + ";");
         const std::size_t column = std::max<std::size_t>(36, entry.size() + 1);
         const std::vector<std::string> lines = wrapped(comment(k), 118 - column - 3);
         os << padded(entry, column) << "// " << lines[0] << "\n";
         for (std::size_t i = 1; i < lines.size(); ++i) os << std::string(column, ' ') << "//   " << lines[i] << "\n";
-        if (dictionary) os << indent << "{\n" << indent << "}\n";
+        if (!dictionary) continue;
+        std::ostringstream inner;
+        writeKeys(inner, k.name + "/", "    ", withOptional);
+        os << lead << "{\n";
+        std::istringstream lines2(inner.str());
+        for (std::string line; std::getline(lines2, line);) os << lead << line << "\n";
+        os << lead << "}\n";
     }
-    for (const KeyDescription& k : keys)
-        if (!k.aliasOf.empty()) os << indent << "// " << k.name << ": " << k.meaning << "\n";
-    if (!scope.empty()) os << "}\n";
-    os << "\n// ************************************************************************* //\n";
-    return os.str();
 }
 
 std::string KeyReference::markdown() const {
@@ -164,9 +218,13 @@ std::string KeyReference::markdown() const {
         std::string valid;
         for (const std::string& choice : k.choices) valid += (valid.empty() ? "" : " \\| ") + choice;
         if (k.range) valid += k.range->describe();
-        const std::string fallback = !k.aliasOf.empty() ? "" : required(k) ? "required" : "`" + k.fallback + "`";
+        const std::string fallback = !k.aliasOf.empty() || !k.alternativeTo.empty() ? ""
+                                     : k.optional                                   ? "absent"
+                                     : required(k)                                  ? "required"
+                                                                                    : "`" + k.fallback + "`";
         os << "| `" << k.name << "` | " << k.type << " | " << fallback << " | " << valid << " | " << k.units << " | "
-           << (k.aliasOf.empty() ? "" : "alias of `" + k.aliasOf + "`: ") << k.meaning << " |\n";
+           << (k.aliasOf.empty() ? "" : "alias of `" + k.aliasOf + "`: ")
+           << (k.alternativeTo.empty() ? "" : "instead of `" + k.alternativeTo + "`: ") << k.meaning << " |\n";
     }
     return os.str();
 }

@@ -15,6 +15,7 @@
 // A unit test reads each reference's annotated dictionary with the reference's reader: the reader must accept
 // every key described (none is described that nothing reads) and ask for no key that is not described.
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@
 
 namespace op {
 
+// A key, or a sub-dictionary's key by its path ("kernel/hdx"); a sub-dictionary is itself described, type dictionary.
+// A path segment in angle brackets stands for a name the user chooses ("damping/<zone>/start"; the example names one).
 struct KeyDescription {
     std::string name{};
     std::string type{};                  // scalar, integer, switch, word, vector, list, dictionary ...
@@ -32,7 +35,10 @@ struct KeyDescription {
     std::optional<Range> range{};        // the valid values of a number
     std::string units{};                 // SI units, "-" for a pure number, empty where none apply
     std::string meaning{};
-    std::string aliasOf{};  // a second name accepted for the key `aliasOf` (not in the annotated file)
+    std::string aliasOf{};        // a second name accepted for the key `aliasOf` (not in the annotated file)
+    bool optional = false;        // a sub-dictionary absent by default (shown commented out in the annotated file)
+    std::string alternativeTo{};  // given instead of that key, never with it (shown commented out)
+    std::string onlyWith{};       // read only when the sibling `type` is this (shown commented out otherwise)
 };
 
 class KeyReference {
@@ -50,9 +56,10 @@ public:
     static const std::vector<const KeyReference*>& all();  // sorted by name
     static const KeyReference* find(const std::string& name);
 
-    const KeyDescription& key(const std::string& name) const;  // a programming error when not described
+    const KeyDescription& key(const std::string& path) const;  // a programming error when not described
 
-    // Typed look-ups by the description: the default when absent, its range checked.
+    // Typed look-ups by the description: the default when absent, its range checked. `d` holds the key; `path`
+    // names it from the top of the file ("kernel/hdx" in d = the kernel sub-dictionary).
     template <class T>
     T get(const Dictionary& d, const std::string& key) const;
     // The same, with a narrower range than the description's (the meaning says when it applies).
@@ -70,11 +77,18 @@ public:
             if (k.choices[i] == v) return static_cast<E>(i);
         return static_cast<E>(0);
     }
+    double getDimensioned(const Dictionary& d, const std::string& key, const DimensionSet& dims) const;
+    const Dictionary& subDict(const Dictionary& d, const std::string& key) const;
+    const Dictionary* subDictPtr(const Dictionary& d, const std::string& key) const;  // nullptr when absent
     void markUsed(const Dictionary& d, const std::string& key) const;  // an informational or sub-dictionary key
 
-    // The annotated dictionary (OpenFOAM syntax, a comment per key) and a Markdown table of the keys.
-    std::string annotated() const;
+    // The annotated dictionary (OpenFOAM syntax, a comment per key; `withOptional`: the optional sub-dictionaries
+    // written out, not commented, for the test) and a Markdown table of the keys.
+    std::string annotated(bool withOptional = false) const;
     std::string markdown() const;
+
+private:
+    void writeKeys(std::ostream& os, const std::string& prefix, const std::string& indent, bool withOptional) const;
 };
 
 // The references an application reads, for -doc.

@@ -4,17 +4,45 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "core/dictionary/KeyReference.hpp"
 #include "core/time/Time.hpp"
 
 namespace {
 
+// Does a described path ("damping/<zone>/start") name this key ("damping/farEnd/start")?
+bool names(const std::string& described, const std::string& key) {
+    std::istringstream a(described), b(key);
+    std::string x, y;
+    while (true) {
+        const bool moreA = static_cast<bool>(std::getline(a, x, '/')),
+                   moreB = static_cast<bool>(std::getline(b, y, '/'));
+        if (!moreA || !moreB) return moreA == moreB;
+        if (x != y && x.front() != '<') return false;
+    }
+}
+
+// The keys the reader must ask for: all but the aliases and the alternatives, and the keys inside an alternative.
 std::set<std::string> described(const op::KeyReference& r) {
-    std::set<std::string> names;
+    std::set<std::string> result, alternatives;
     for (const op::KeyDescription& k : r.keys)
-        if (k.aliasOf.empty()) names.insert(k.name);
-    return names;
+        if (!k.aliasOf.empty() || !k.alternativeTo.empty()) alternatives.insert(k.name + "/");
+    for (const op::KeyDescription& k : r.keys) {
+        const bool inside = std::any_of(alternatives.begin(), alternatives.end(),
+                                        [&](const std::string& a) { return k.name.compare(0, a.size(), a) == 0; });
+        if (k.aliasOf.empty() && k.alternativeTo.empty() && !inside) result.insert(k.name);
+    }
+    return result;
+}
+
+// Every key a look-up asked for, by its path from `d`, in d and in the sub-dictionaries present.
+void requested(const op::Dictionary& d, const std::string& prefix, std::set<std::string>& paths) {
+    for (const std::string& key : d.requestedKeys()) {
+        paths.insert(prefix + key);
+        const op::Entry* e = d.findEntry(key);
+        if (e && e->isDict()) requested(e->dict(), prefix + key + "/", paths);
+    }
 }
 
 const op::KeyReference example{
@@ -39,18 +67,23 @@ TEST_CASE("every described key is read by its reader, and the reader asks for no
     for (const op::KeyReference* r : op::KeyReference::all()) {
         INFO("key reference " << r->name);
         REQUIRE(r->reader);
-        const op::Dictionary file = op::Dictionary::fromString(r->annotated(), r->file);
-        const op::Dictionary& d = r->scope.empty() ? file : file.subDict(r->scope);
-        REQUIRE_NOTHROW(r->reader(d));
-        const std::vector<std::string> asked = d.requestedKeys();
-        const std::set<std::string> names = described(*r);
-        for (const std::string& key : asked) {
-            INFO("asked for " << key);
-            CHECK(std::any_of(r->keys.begin(), r->keys.end(), [&](const auto& k) { return k.name == key; }));
+        std::set<std::string> asked;
+        for (bool withOptional : {false, true}) {  // the optional sub-dictionaries absent, then present
+            INFO((withOptional ? "with" : "without") << " the optional sub-dictionaries");
+            const op::Dictionary file = op::Dictionary::fromString(r->annotated(withOptional), r->file);
+            const op::Dictionary& d = r->scope.empty() ? file : file.subDict(r->scope);
+            REQUIRE_NOTHROW(r->reader(d));
+            std::set<std::string> here;
+            requested(d, "", here);
+            for (const std::string& key : here) {
+                INFO("asked for " << key);
+                CHECK(std::any_of(r->keys.begin(), r->keys.end(), [&](const auto& k) { return names(k.name, key); }));
+            }
+            asked.insert(here.begin(), here.end());
         }
-        for (const std::string& key : names) {
+        for (const std::string& key : described(*r)) {
             INFO("described " << key);
-            CHECK(std::find(asked.begin(), asked.end(), key) != asked.end());
+            CHECK(std::any_of(asked.begin(), asked.end(), [&](const std::string& a) { return names(key, a); }));
         }
     }
 }
