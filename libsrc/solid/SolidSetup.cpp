@@ -84,6 +84,76 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
 
 }  // namespace
 
+const KeyReference& solidSchemesKeys() {
+    static const KeyReference& reference = KeyReference::add({
+        .name = "solidSchemes",
+        .file = "system/sphSchemes",
+        .summary = "The solid's numerics: kernel, artificial viscosity and stress, integrator (sphSolidFoam's "
+                   "system/sphSchemes; fsiCoupled's system/solidSchemes, beside the fluid's sphSchemes)",
+        .usedBy = {"sphSolidFoam", "fsiCoupled"},
+        .keys =
+            {
+                {.name = "kernel", .type = "dictionary", .meaning = "the smoothing kernel"},
+                {.name = "kernel/type", .type = "word", .example = "wendlandC2", .choices = kernelNames(),
+                 .meaning = "the kernel's shape"},
+                {.name = "kernel/hdx", .type = "scalar", .example = "1.3", .range = between(0.5, 4), .units = "-",
+                 .meaning = "the smoothing length h over the particle spacing"},
+                {.name = "artificialViscosity", .type = "dictionary",
+                 .meaning = "Monaghan's artificial viscosity (absent: alpha 1, beta 0)", .optional = true},
+                {.name = "artificialViscosity/alpha", .type = "scalar", .fallback = "1", .range = atLeast(0),
+                 .units = "-", .meaning = "its linear (bulk) coefficient"},
+                {.name = "artificialViscosity/beta", .type = "scalar", .fallback = "0", .range = atLeast(0),
+                 .units = "-", .meaning = "its quadratic coefficient"},
+                {.name = "artificialStress", .type = "dictionary",
+                 .meaning = "Monaghan's (2000) artificial stress against the tensile instability (absent: none)",
+                 .optional = true},
+                {.name = "artificialStress/epsilon", .type = "scalar", .fallback = "0.3", .range = between(0, 1),
+                 .units = "-", .meaning = "its strength"},
+                {.name = "artificialStress/n", .type = "integer", .fallback = "4", .range = between(1, 8),
+                 .meaning = "its exponent"},
+                {.name = "integrator", .type = "word", .fallback = "symplectic",
+                 .choices = {"forwardEuler", "symplectic"},
+                 .meaning = "symplectic: predictor-corrector; forwardEuler: the seed's"},
+                {.name = "kernelGradientCorrection", .type = "word", .fallback = "none", .choices = {"bonetLok", "none"},
+                 .meaning = "bonetLok: the kernel gradient corrected so that a linear field's gradient is exact"},
+                {.name = "neighbourSkin", .type = "scalar", .example = "0.013", .range = atLeast(0), .units = "m",
+                 .meaning = "the neighbour lists' extra reach, at most 2 h (default 0.1 h)", .optional = true},
+            },
+        .reader =
+            [](const Dictionary& d) {
+                SolidNumerics nm;
+                readSolidSchemes(d, 0.01, nm);
+            },
+    });
+    return reference;
+}
+
+namespace {
+
+const bool described = (solidSchemesKeys(), true);
+
+}  // namespace
+
+void readSolidSchemes(const Dictionary& sc, double dx, SolidNumerics& nm) {
+    const KeyReference& keys = solidSchemesKeys();
+    const Dictionary& kernel = keys.subDict(sc, "kernel");
+    nm.kernel = keys.choice(kernel, "kernel/type");
+    nm.dx = dx;
+    nm.h = keys.get<double>(kernel, "kernel/hdx") * dx;
+    if (const Dictionary* av = keys.subDictPtr(sc, "artificialViscosity")) {
+        nm.alpha = keys.get<double>(*av, "artificialViscosity/alpha");
+        nm.beta = keys.get<double>(*av, "artificialViscosity/beta");
+    }
+    if (const Dictionary* as = keys.subDictPtr(sc, "artificialStress")) {
+        nm.artificialStressEpsilon = keys.get<double>(*as, "artificialStress/epsilon");
+        nm.artificialStressExponent = keys.get<int>(*as, "artificialStress/n");
+    }
+    nm.integrator = keys.choice(sc, "integrator") == "forwardEuler" ? SolidIntegrator::forwardEuler
+                                                                    : SolidIntegrator::symplectic;
+    nm.kernelGradientCorrection = keys.choice(sc, "kernelGradientCorrection") == "bonetLok";
+    nm.neighbourSkin = keys.getOr<double>(sc, "neighbourSkin", 0.1 * nm.h, between(0, 2 * nm.h));
+}
+
 SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir, const std::string& schemes) {
     SolidCaseDictionaries d;
     const auto info = caseDir / "constant" / "particles" / "particleInfo";
@@ -109,26 +179,7 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
     const double dx = info.get<double>("spacing", greaterThan(0));
     info.markUsed("dimension");
 
-    // Numerics.
-    const Dictionary& sc = dicts.sphSchemes;
-    SolidNumerics& nm = scene.numerics;
-    const Dictionary& kernel = sc.subDict("kernel");
-    nm.kernel = kernel.getChoice("type", kernelNames());
-    nm.dx = dx;
-    nm.h = kernel.get<double>("hdx", between(0.5, 4)) * dx;
-    if (const Dictionary* av = sc.subDictPtr("artificialViscosity")) {
-        nm.alpha = av->getOrDefault<double>("alpha", 1.0, atLeast(0));
-        nm.beta = av->getOrDefault<double>("beta", 0.0, atLeast(0));
-    }
-    if (const Dictionary* as = sc.subDictPtr("artificialStress")) {
-        nm.artificialStressEpsilon = as->getOrDefault<double>("epsilon", 0.3, between(0, 1));
-        nm.artificialStressExponent = as->getOrDefault<int>("n", 4, between(1, 8));
-    }
-    nm.integrator = sc.getChoice("integrator", {"forwardEuler", "symplectic"}, "symplectic") == "forwardEuler"
-                        ? SolidIntegrator::forwardEuler
-                        : SolidIntegrator::symplectic;
-    nm.kernelGradientCorrection = sc.getChoice("kernelGradientCorrection", {"bonetLok", "none"}, "none") == "bonetLok";
-    nm.neighbourSkin = sc.getOrDefault<double>("neighbourSkin", 0.1 * nm.h, between(0, 2 * nm.h));
+    readSolidSchemes(dicts.sphSchemes, dx, scene.numerics);
 
     // Materials.
     const Dictionary& sp = dicts.solidProperties;

@@ -10,13 +10,12 @@
 //                                     symmetryPlanes { <name> { normal x | y | z; position; } }
 //                                     moorings { <name> { type linearSpring | catenary; ...; radius; } }
 //                                                (SolidMooring.hpp; catenary lines need gravity)
-//   system/sphSchemes                 kernel { type; hdx; }  artificialViscosity { alpha; beta; }
-//                                     integrator symplectic | forwardEuler;  kernelGradientCorrection bonetLok | none;
-//                                     neighbourSkin (m, default 0.1 h)
+//   system/sphSchemes                 the solid's schemes: solidSchemesKeys() below
 #include <filesystem>
 #include <string>
 
 #include "core/dictionary/Dictionary.hpp"
+#include "core/dictionary/KeyReference.hpp"
 #include "solid/SolidScene.hpp"
 
 namespace op {
@@ -36,6 +35,11 @@ struct SolidCaseSetup {
     std::vector<int> regionConstraint;  // by region index: -1 free, 0 fixed, k > 0 prescribed velocity k-1
     std::vector<int> regionBody;        // by region index
 };
+
+// The solid's schemes (system/sphSchemes of sphSolidFoam, system/solidSchemes of fsiCoupled), each key described in
+// solidSchemesKeys() (SolidSetup.cpp): -doc solidSchemes.
+const KeyReference& solidSchemesKeys();
+void readSolidSchemes(const Dictionary& schemes, double dx, SolidNumerics& numerics);
 
 // gravity: on every free particle (fsiCoupled's constant/g; sphSolidFoam has none).
 template <int Dim>

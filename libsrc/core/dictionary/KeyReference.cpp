@@ -112,6 +112,12 @@ T KeyReference::get(const Dictionary& d, const std::string& key, const Range& ra
 }
 
 template <class T>
+T KeyReference::getOr(const Dictionary& d, const std::string& key, const T& fallback, const Range& range) const {
+    (void)this->key(key);
+    return d.getOrDefault<T>(leaf(key), fallback, range);
+}
+
+template <class T>
 T KeyReference::require(const Dictionary& d, const std::string& key, const Range& range) const {
     (void)this->key(key);
     return d.get<T>(leaf(key), range);
@@ -188,7 +194,7 @@ void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const 
         const bool commented = !k.alternativeTo.empty() || ((k.optional || !k.onlyWith.empty()) && !withOptional);
         const std::string lead = indent + (commented ? "// " : "");
         const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes them
-        std::string value = required(k) ? k.example : k.fallback;
+        std::string value = k.fallback.empty() ? k.example : k.fallback;
         if (name == "type" && withOptional)  // the type that the keys read only with it need
             for (const KeyDescription& sibling : keys)
                 if (!sibling.onlyWith.empty() && sibling.name.compare(0, prefix.size(), prefix) == 0 &&
@@ -239,7 +245,8 @@ std::vector<const KeyReference*> keyReferencesOf(const std::string& application)
 #define OP_KEY_REFERENCE_INSTANTIATE(T)                                                         \
     template T KeyReference::get<T>(const Dictionary&, const std::string&) const;               \
     template T KeyReference::get<T>(const Dictionary&, const std::string&, const Range&) const; \
-    template T KeyReference::require<T>(const Dictionary&, const std::string&, const Range&) const;
+    template T KeyReference::require<T>(const Dictionary&, const std::string&, const Range&) const;           \
+    template T KeyReference::getOr<T>(const Dictionary&, const std::string&, const T&, const Range&) const;
 
 OP_KEY_REFERENCE_INSTANTIATE(double)
 OP_KEY_REFERENCE_INSTANTIATE(int)

@@ -36,7 +36,8 @@ struct KeyDescription {
     std::string units{};                 // SI units, "-" for a pure number, empty where none apply
     std::string meaning{};
     std::string aliasOf{};        // a second name accepted for the key `aliasOf` (not in the annotated file)
-    bool optional = false;        // a sub-dictionary absent by default (shown commented out in the annotated file)
+    bool optional = false;  // absent by default (shown commented out in the annotated file): a sub-dictionary, or a
+                            // key whose default is computed from other settings
     std::string alternativeTo{};  // given instead of that key, never with it (shown commented out)
     std::string onlyWith{};       // read only when the sibling `type` is this (shown commented out otherwise)
 };
@@ -65,6 +66,10 @@ public:
     // The same, with a narrower range than the description's (the meaning says when it applies).
     template <class T>
     T get(const Dictionary& d, const std::string& key, const Range& range) const;
+    // With a default computed from other settings (the description's meaning states it; its fallback is empty and
+    // the key optional).
+    template <class T>
+    T getOr(const Dictionary& d, const std::string& key, const T& fallback, const Range& range) const;
     // Required here even though the description gives a default for other settings (the meaning says when).
     template <class T>
     T require(const Dictionary& d, const std::string& key, const Range& range) const;
