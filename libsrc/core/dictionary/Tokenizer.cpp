@@ -1,6 +1,7 @@
 #include "core/dictionary/Tokenizer.hpp"
 
 #include <charconv>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 
@@ -266,6 +267,12 @@ bool classifyNumber(Token& t) {
         v = std::strtod(std::string(first, s.data() + n).c_str(), nullptr);
     else if (ec != std::errc() || p != s.data() + n)
         return false;
+    // Underflow: 1e-400 would read as 0 (and switch off whatever it scales); a denormal has lost its digits.
+    if (std::isfinite(v) && (ec == std::errc::result_out_of_range || (v != 0 && std::fabs(v) < DBL_MIN))) {
+        t.kind = Token::Kind::error;
+        t.text = "the number " + s + " is smaller than a double holds (2.2e-308); write 0 if you mean zero";
+        return false;
+    }
     if (!std::isfinite(v)) {
         t.kind = Token::Kind::error;
         t.text = "the number " + s + " is out of range";

@@ -41,6 +41,8 @@ TEST_CASE("lexical errors name file, line and key", "[dictionary]") {
     checkMessage(errorOf("a 1;\nw div(phi,U;\n"), 2, "w", "unbalanced '('");
     checkMessage(errorOf("a 1;\nq 'single';\n"), 2, "q", "unexpected character");
     checkMessage(errorOf("a 1;\nb 1e999;\n"), 2, "b", "out of range");
+    checkMessage(errorOf("a 1;\nb 1e-400;\n"), 2, "b", "smaller than a double holds");  // not read as 0
+    checkMessage(errorOf("a 1;\nb -1e-310;\n"), 2, "b", "smaller than a double holds");  // a denormal
     checkMessage(errorOf("a 1;\nb $;\n"), 2, "b", "variable name");
 }
 
