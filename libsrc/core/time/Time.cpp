@@ -19,84 +19,157 @@ std::string exact(double v) {
     return buf;
 }
 
-double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpuSeconds() {
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 }  // namespace
 
 const KeyReference& controlDictKeys() {
-    static const KeyReference& reference = KeyReference::add({
-        .name = "controlDict",
-        .file = "system/controlDict",
-        .summary = "Time control, output and function objects, with the keys and meanings OpenFOAM users know",
-        .usedBy = {"deltaSphFluid", "sphSolidFoam", "fsiCoupled", "vortexPlate", "genParticles"},
-        .keys =
+    static const KeyReference& reference =
+        KeyReference::add(
             {
-                {.name = "application", .type = "word", .fallback = "\"\"",
-                 .meaning = "informational: Allrun's getApplication reads it"},
-                {.name = "startFrom", .type = "word", .fallback = "latestTime",
-                 .choices = {"firstTime", "startTime", "latestTime"},
-                 .meaning = "the time folder a run starts from (latestTime: the newest; a restart continues it)"},
-                {.name = "startTime", .type = "scalar", .fallback = "0", .units = "s",
-                 .meaning = "the start time with startFrom startTime"},
-                {.name = "stopAt", .type = "word", .fallback = "endTime",
-                 .choices = {"endTime", "writeNow", "noWriteNow", "nextWrite"},
-                 .meaning = "when the run stops; edit it during a run to stop it at the next step or write"},
-                {.name = "endTime", .type = "scalar", .example = "1", .units = "s",
-                 .meaning = "the time at which the run stops (stopAt endTime)"},
-                {.name = "deltaT", .type = "scalar", .example = "1e-4", .range = greaterThan(0), .units = "s",
-                 .meaning = "the first time step (with adjustTimeStep) or the fixed one"},
-                {.name = "writeControl", .type = "word", .fallback = "timeStep",
-                 .choices = {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"},
-                 .meaning = "what writeInterval counts: steps, simulated seconds (adjustableRunTime shortens the "
-                            "step to land on each write time), wall-clock or CPU seconds"},
-                {.name = "writeInterval", .type = "scalar", .example = "100", .range = greaterThan(0),
-                 .units = "s or steps",
-                 .meaning = "between writes: a whole number of steps (>= 1) with writeControl timeStep, seconds "
-                            "otherwise"},
-                {.name = "writeFrequency", .type = "scalar", .meaning = "read when writeInterval is absent",
-                 .aliasOf = "writeInterval"},
-                {.name = "purgeWrite", .type = "integer", .fallback = "0", .range = atLeast(0),
-                 .meaning = "keep only the newest N time folders (0: keep all)"},
-                {.name = "writeFormat", .type = "word", .fallback = "binary", .choices = {"ascii", "binary"},
-                 .meaning = "VTK arrays as binary (exact doubles) or as text"},
-                {.name = "writeCompression", .type = "switch", .fallback = "on",
-                 .meaning = "binary .vtp arrays compressed by zlib (VTK's own format: ParaView reads it; values "
-                            "exact; ascii output is never compressed)"},
-                {.name = "writePrecision", .type = "integer", .fallback = "6", .range = between(1, 17),
-                 .meaning = "digits of ascii output"},
-                {.name = "timeFormat", .type = "word", .fallback = "general",
-                 .choices = {"general", "fixed", "scientific"}, .meaning = "how time folders are named"},
-                {.name = "timePrecision", .type = "integer", .fallback = "6", .range = between(1, 17),
-                 .meaning = "digits of time-folder names; grows by itself where two names would collide"},
-                {.name = "adjustTimeStep", .type = "switch", .fallback = "off",
-                 .meaning = "the time step from the solver's stability limits and maxCo, at most maxDeltaT"},
-                {.name = "maxCo", .type = "scalar", .fallback = "1", .range = greaterThan(0), .units = "-",
-                 .meaning = "Courant number limit with adjustTimeStep (SPH solvers: acoustic, c0 + |u|)"},
-                {.name = "maxDeltaT", .type = "scalar", .fallback = "1e300", .range = greaterThan(0), .units = "s",
-                 .meaning = "largest time step with adjustTimeStep (1e300: no limit)"},
-                {.name = "minDeltaTRatio", .type = "scalar", .fallback = "1e-3", .range = between(0, 1),
-                 .units = "-",
-                 .meaning = "SPH solvers with adjustTimeStep: a stable step under this fraction of the run's "
-                            "first one stops the run (a diverging state or a trapped particle); 0: no check"},
-                {.name = "runTimeModifiable", .type = "switch", .fallback = "on",
-                 .meaning = "re-read this file at write times"},
-                {.name = "logControl", .type = "word", .fallback = "timeStep", .choices = {"timeStep", "runTime"},
-                 .meaning = "what logInterval counts for the per-step block of the log (Time =, deltaT =, "
-                            "Courant Number, ExecutionTime =)"},
-                {.name = "logInterval", .type = "scalar", .fallback = "1", .range = greaterThan(0),
-                 .units = "steps or s",
-                 .meaning = "the per-step block every N steps (logControl timeStep: a whole number) or every T "
-                            "seconds of simulated time (logControl runTime: then required); the first and last "
-                            "steps always"},
-                {.name = "functions", .type = "dictionary",
-                 .fallback = "{}",
-                 .meaning = "function objects, each a sub-dictionary with its type, run after each step "
-                            "(-noFunctionObjects: none); -listFunctionObjects names them"},
-                {.name = "solidFunctions", .type = "dictionary", .fallback = "{}",
-                 .meaning = "fsiCoupled: the function objects of the solid (the solid's own kinds), as functions"},
-            },
-        .reader = [](const Dictionary& d) { (void)TimeControls::read(d); },
-    });
+                .name = "controlDict",
+                .file = "system/controlDict",
+                .summary = "Time control, output and function objects, with the keys and meanings OpenFOAM users know",
+                .usedBy = {"deltaSphFluid", "sphSolidFoam", "fsiCoupled", "vortexPlate", "genParticles"},
+                .keys =
+                    {
+                        {.name = "application",
+                         .type = "word",
+                         .fallback = "\"\"",
+                         .meaning = "informational: Allrun's getApplication reads it"},
+                        {.name = "startFrom",
+                         .type = "word",
+                         .fallback = "latestTime",
+                         .choices = {"firstTime", "startTime", "latestTime"},
+                         .meaning =
+                             "the time folder a run starts from (latestTime: the newest; a restart continues it)"},
+                        {.name = "startTime",
+                         .type = "scalar",
+                         .fallback = "0",
+                         .units = "s",
+                         .meaning = "the start time with startFrom startTime"},
+                        {.name = "stopAt",
+                         .type = "word",
+                         .fallback = "endTime",
+                         .choices = {"endTime", "writeNow", "noWriteNow", "nextWrite"},
+                         .meaning = "when the run stops; edit it during a run to stop it at the next step or write"},
+                        {.name = "endTime",
+                         .type = "scalar",
+                         .example = "1",
+                         .units = "s",
+                         .meaning = "the time at which the run stops (stopAt endTime)"},
+                        {.name = "deltaT",
+                         .type = "scalar",
+                         .example = "1e-4",
+                         .range = greaterThan(0),
+                         .units = "s",
+                         .meaning = "the first time step (with adjustTimeStep) or the fixed one"},
+                        {.name = "writeControl",
+                         .type = "word",
+                         .fallback = "timeStep",
+                         .choices = {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"},
+                         .meaning =
+                             "what writeInterval counts: steps, simulated seconds (adjustableRunTime shortens the "
+                             "step to land on each write time), wall-clock or CPU seconds"},
+                        {.name = "writeInterval",
+                         .type = "scalar",
+                         .example = "100",
+                         .range = greaterThan(0),
+                         .units = "s or steps",
+                         .meaning =
+                             "between writes: a whole number of steps (>= 1) with writeControl timeStep, seconds "
+                             "otherwise"},
+                        {.name = "writeFrequency",
+                         .type = "scalar",
+                         .meaning = "read when writeInterval is absent",
+                         .aliasOf = "writeInterval"},
+                        {.name = "purgeWrite",
+                         .type = "integer",
+                         .fallback = "0",
+                         .range = atLeast(0),
+                         .meaning = "keep only the newest N time folders (0: keep all)"},
+                        {.name = "writeFormat",
+                         .type = "word",
+                         .fallback = "binary",
+                         .choices = {"ascii", "binary"},
+                         .meaning = "VTK arrays as binary (exact doubles) or as text"},
+                        {.name = "writeCompression",
+                         .type = "switch",
+                         .fallback = "on",
+                         .meaning =
+                             "binary .vtp arrays compressed by zlib (VTK's own format: ParaView reads it; values "
+                             "exact; ascii output is never compressed)"},
+                        {.name = "writePrecision",
+                         .type = "integer",
+                         .fallback = "6",
+                         .range = between(1, 17),
+                         .meaning = "digits of ascii output"},
+                        {.name = "timeFormat",
+                         .type = "word",
+                         .fallback = "general",
+                         .choices = {"general", "fixed", "scientific"},
+                         .meaning = "how time folders are named"},
+                        {.name = "timePrecision",
+                         .type = "integer",
+                         .fallback = "6",
+                         .range = between(1, 17),
+                         .meaning = "digits of time-folder names; grows by itself where two names would collide"},
+                        {.name = "adjustTimeStep",
+                         .type = "switch",
+                         .fallback = "off",
+                         .meaning = "the time step from the solver's stability limits and maxCo, at most maxDeltaT"},
+                        {.name = "maxCo",
+                         .type = "scalar",
+                         .fallback = "1",
+                         .range = greaterThan(0),
+                         .units = "-",
+                         .meaning = "Courant number limit with adjustTimeStep (SPH solvers: acoustic, c0 + |u|)"},
+                        {.name = "maxDeltaT",
+                         .type = "scalar",
+                         .fallback = "1e300",
+                         .range = greaterThan(0),
+                         .units = "s",
+                         .meaning = "largest time step with adjustTimeStep (1e300: no limit)"},
+                        {.name = "minDeltaTRatio",
+                         .type = "scalar",
+                         .fallback = "1e-3",
+                         .range = between(0, 1),
+                         .units = "-",
+                         .meaning = "SPH solvers with adjustTimeStep: a stable step under this fraction of the run's "
+                                    "first one stops the run (a diverging state or a trapped particle); 0: no check"},
+                        {.name = "runTimeModifiable",
+                         .type = "switch",
+                         .fallback = "on",
+                         .meaning = "re-read this file at write times"},
+                        {.name = "logControl",
+                         .type = "word",
+                         .fallback = "timeStep",
+                         .choices = {"timeStep", "runTime"},
+                         .meaning = "what logInterval counts for the per-step block of the log (Time =, deltaT =, "
+                                    "Courant Number, ExecutionTime =)"},
+                        {.name = "logInterval",
+                         .type = "scalar",
+                         .fallback = "1",
+                         .range = greaterThan(0),
+                         .units = "steps or s",
+                         .meaning = "the per-step block every N steps (logControl timeStep: a whole number) or every T "
+                                    "seconds of simulated time (logControl runTime: then required); the first and last "
+                                    "steps always"},
+                        {.name = "functions",
+                         .type = "dictionary",
+                         .fallback = "{}",
+                         .meaning = "function objects, each a sub-dictionary with its type, run after each step "
+                                    "(-noFunctionObjects: none); -listFunctionObjects names them"},
+                        {.name = "solidFunctions",
+                         .type = "dictionary",
+                         .fallback = "{}",
+                         .meaning =
+                             "fsiCoupled: the function objects of the solid (the solid's own kinds), as functions"},
+                    },
+                .reader = [](const Dictionary& d) { (void)TimeControls::read(d); },
+            });
     return reference;
 }
 
@@ -116,7 +189,8 @@ TimeControls TimeControls::read(const Dictionary& d) {
     c.endTime = keys.get<double>(d, "endTime");
     c.deltaT = keys.get<double>(d, "deltaT");
     c.writeControl = keys.choiceIndex<WriteControl>(d, "writeControl");
-    const std::string intervalKey = d.found("writeInterval") || !d.found("writeFrequency") ? "writeInterval" : "writeFrequency";
+    const std::string intervalKey =
+        d.found("writeInterval") || !d.found("writeFrequency") ? "writeInterval" : "writeFrequency";
     if (c.writeControl == WriteControl::timeStep) {
         c.writeInterval = static_cast<double>(keys.require<long>(d, intervalKey, atLeast(1)));
     } else {
@@ -148,8 +222,10 @@ TimeControls TimeControls::read(const Dictionary& d) {
 
 std::string formatTimeName(double t, TimeFormat format, int precision) {
     std::ostringstream os;
-    if (format == TimeFormat::fixed) os.setf(std::ios::fixed, std::ios::floatfield);
-    else if (format == TimeFormat::scientific) os.setf(std::ios::scientific, std::ios::floatfield);
+    if (format == TimeFormat::fixed)
+        os.setf(std::ios::fixed, std::ios::floatfield);
+    else if (format == TimeFormat::scientific)
+        os.setf(std::ios::scientific, std::ios::floatfield);
     os.precision(precision);
     if (std::abs(t) < 1e-14 * std::max(1.0, std::abs(t))) t = 0;  // avoid "-0" and round-off names like 1e-17
     os << t;
@@ -169,7 +245,8 @@ std::vector<TimeDirectory> findTimeDirectories(const std::filesystem::path& case
         if (end != name.c_str() + name.size() || !std::isfinite(v)) continue;
         dirs.push_back({v, name});
     }
-    std::sort(dirs.begin(), dirs.end(), [](const TimeDirectory& a, const TimeDirectory& b) { return a.value < b.value; });
+    std::sort(dirs.begin(), dirs.end(),
+              [](const TimeDirectory& a, const TimeDirectory& b) { return a.value < b.value; });
     return dirs;
 }
 
@@ -181,6 +258,21 @@ Time::Time(const std::filesystem::path& caseDir)
     applyControls(TimeControls::read(controlDict_));
     controlDictMTime_ = std::filesystem::last_write_time(controlDictPath_);
     selectStartTime();
+    // A run of zero steps that exits 0 looks like a finished run; a fixed step longer than the run is one step.
+    const double remaining = controls_.endTime - value_;
+    if (controls_.stopAt == StopAt::endTime && !(remaining > 0))
+        controlDict_.failAt("endTime", "endTime " + exact(controls_.endTime) + " is not after the start time " +
+                                           exact(value_) + " (time folder " + startTimeName_ +
+                                           "): the run would take no step; raise endTime to run or continue it");
+    if (controls_.stopAt == StopAt::endTime && !controls_.adjustTimeStep &&
+        controls_.deltaT > remaining + 1e-12 * std::max(1.0, std::abs(controls_.endTime)))
+        controlDict_.failAt("deltaT", "the fixed deltaT " + exact(controls_.deltaT) +
+                                          " s is longer than the run, endTime - start = " + exact(remaining) + " s");
+    if (controls_.stopAt == StopAt::endTime && !(remaining > 0.5 * deltaT_))
+        controlDict_.failAt("deltaT", "the first step " + exact(deltaT_) +
+                                          " s is more than twice the run, endTime - "
+                                          "start = " +
+                                          exact(remaining) + " s: it would take no step; lower deltaT");
 }
 
 Time::Time(const std::filesystem::path& caseDir, const TimeControls& controls)
@@ -229,7 +321,9 @@ void Time::selectStartTime() {
     if (std::filesystem::is_regular_file(restart)) readRestartDictionary(restart);
 }
 
-std::string Time::timeName() const { return formatTimeName(value_, controls_.timeFormat, timePrecision_); }
+std::string Time::timeName() const {
+    return formatTimeName(value_, controls_.timeFormat, timePrecision_);
+}
 
 bool Time::run() const {
     if (stopRequested_) return false;
@@ -275,7 +369,8 @@ Time& Time::operator++() {
         }
         case WriteControl::clockTime:
         case WriteControl::cpuTime: {
-            const double elapsed = controls_.writeControl == WriteControl::clockTime ? elapsedClockTime() : elapsedCpuTime();
+            const double elapsed =
+                controls_.writeControl == WriteControl::clockTime ? elapsedClockTime() : elapsedCpuTime();
             const long wi = static_cast<long>(elapsed / controls_.writeInterval);
             if (wi > writeTimeIndex_) writeTime_ = true, writeTimeIndex_ = wi;
             break;
@@ -301,7 +396,9 @@ Time& Time::operator++() {
     return *this;
 }
 
-void Time::writeAndEnd() { endAfterThisWrite_ = true; }
+void Time::writeAndEnd() {
+    endAfterThisWrite_ = true;
+}
 
 void Time::checkControlDictModified() {
     if (!controls_.runTimeModifiable || controlDict_.entries().empty()) return;
@@ -362,6 +459,8 @@ double Time::elapsedClockTime() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart_).count();
 }
 
-double Time::elapsedCpuTime() const { return cpuSeconds() - cpuStart_; }
+double Time::elapsedCpuTime() const {
+    return cpuSeconds() - cpuStart_;
+}
 
 }  // namespace op

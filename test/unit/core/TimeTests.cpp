@@ -191,11 +191,30 @@ TEST_CASE("startFrom latestTime picks the newest numeric folder", "[time]") {
 
 TEST_CASE("the annotated controlDict users copy runs a case with the defaults it shows", "[time]") {
     const auto dir = freshCase("annotated");
-    fs::copy_file(fs::path(OP_SOURCE_DIR) / "etc" / "caseDicts" / "annotated" / "controlDict", dir / "system" / "controlDict");
+    fs::copy_file(fs::path(OP_SOURCE_DIR) / "etc" / "caseDicts" / "annotated" / "controlDict",
+                  dir / "system" / "controlDict");
     Time time(dir);
     CHECK(time.controls().writeControl == WriteControl::timeStep);
     CHECK(time.controls().writeInterval == 100);
     CHECK(time.controls().maxCo == 1.0);
     CHECK(time.controls().compress);
     CHECK(time.functions().entries().empty());
+}
+
+TEST_CASE("a run that would take no step, or one fixed step longer than the run, is refused naming the key", "[time]") {
+    const auto dir = freshCase("noStep");
+    const std::string head = "FoamFile { format ascii; class dictionary; object controlDict; }\nwriteInterval 10;\n";
+    writeFile(dir / "system" / "controlDict", head + "endTime 0;\ndeltaT 1e-3;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("controlDict:3: key 'endTime'") && Catch::Contains("no step"));
+    writeFile(dir / "1" / "uniform" / "keep", "");  // a case already at its endTime (latestTime 1)
+    writeFile(dir / "system" / "controlDict", head + "endTime 1;\ndeltaT 1e-3;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("key 'endTime'") && Catch::Contains("time folder 1"));
+    writeFile(dir / "system" / "controlDict", head + "endTime 1.5;\ndeltaT 1;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("controlDict:4: key 'deltaT'") && Catch::Contains("longer than"));
+    writeFile(dir / "system" / "controlDict", head + "endTime 1.5;\ndeltaT 1;\nadjustTimeStep on;\n");
+    CHECK_THROWS_WITH(Time(dir), Catch::Contains("key 'deltaT'") && Catch::Contains("no step"));
+    writeFile(dir / "system" / "controlDict", head + "endTime 1.5;\ndeltaT 0.5;\n");
+    CHECK_NOTHROW(Time(dir));
+    writeFile(dir / "system" / "controlDict", head + "endTime 1.5;\ndeltaT 0.6;\nadjustTimeStep on;\n");
+    CHECK_NOTHROW(Time(dir));  // adjustable: the step is clipped to land on endTime
 }
