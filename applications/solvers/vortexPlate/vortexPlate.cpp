@@ -81,6 +81,23 @@ int run(int argc, char** argv) {
             std::make_unique<op::OutputFile>(cmd.caseDir(), "freeSurface", time.startTimeName(), "surface.dat", header);
     }
 
+    // One row of force.dat: the force over the last step, at its middle (forceTime), with the body's motion there.
+    auto writeForceRow = [&] {
+        const double t = flow.forceTime();
+        const op::Vec2 F = flow.force(), x = flow.motion().position(t), U = flow.motion().velocity(t),
+                       a = flow.motion().acceleration(t);
+        if (!std::isfinite(F.x()) || !std::isfinite(F.y()))
+            throw op::FatalError("vortexPlate: the force is not finite at time " + std::to_string(t) +
+                                 "; reduce deltaT");
+        double sumAbs = 0.0;
+        for (double g : flow.blobs().circulation) sumAbs += std::abs(g);
+        const op::Vec2 Fp = flow.hasBernoulliForce() ? flow.bernoulliForce()
+                                                     : op::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+        forces.row(t, F.x(), F.y(), x.x(), x.y(), U.x(), U.y(), a.x(), a.y(), flow.blobs().size(),
+                   flow.totalCirculation(), sumAbs, flow.sheetCirculation(), flow.lastCreation().kelvinCorrection,
+                   flow.moment(), flow.motion().angle(t), Fp.x(), Fp.y());
+    };
+
     std::cout << "\nStarting time loop\n\n";
     op::RunMonitor monitor(std::cout, time.startTime(), time.endTime(), 10.0, controls.log);
     while (time.run()) {
@@ -89,21 +106,8 @@ int run(int argc, char** argv) {
         monitor.timeStep(time.value(), time.deltaT(), false);
         flow.step(time.deltaT());
         if (const std::string report = flow.diffusion().lastStepReport(); !report.empty()) std::cout << report << '\n';
-        if (time.timeIndex() > 1) {
-            const double t = flow.forceTime();
-            const op::Vec2 F = flow.force(), x = flow.motion().position(t), U = flow.motion().velocity(t),
-                           a = flow.motion().acceleration(t);
-            if (!std::isfinite(F.x()) || !std::isfinite(F.y()))
-                throw op::FatalError("vortexPlate: the force is not finite at time " + std::to_string(t) +
-                                     "; reduce deltaT");
-            double sumAbs = 0.0;
-            for (double g : flow.blobs().circulation) sumAbs += std::abs(g);
-            const op::Vec2 Fp = flow.hasBernoulliForce() ? flow.bernoulliForce()
-                                                         : op::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-            forces.row(t, F.x(), F.y(), x.x(), x.y(), U.x(), U.y(), a.x(), a.y(), flow.blobs().size(),
-                       flow.totalCirculation(), sumAbs, flow.sheetCirculation(), flow.lastCreation().kelvinCorrection,
-                       flow.moment(), flow.motion().angle(t), Fp.x(), Fp.y());
-        }
+        // The first step of a run has no last step (a restart's was written by the run it continues).
+        if (time.timeIndex() > time.startTimeIndex() + 1) writeForceRow();
         if (surfaceFile) {
             const op::vortex::FreeSurface& fs = *flow.freeSurface();
             auto& out = surfaceFile->stream();
@@ -116,6 +120,10 @@ int run(int argc, char** argv) {
         }
         if (time.writeTime()) output.write(time, flow);
         monitor.endStep(time.value(), flow.blobs().size(), time.elapsedCpuTime(), time.elapsedClockTime());
+    }
+    if (time.timeIndex() > time.startTimeIndex()) {  // the last step's force (step() evaluates at the next start)
+        flow.evaluateForceAtEnd();
+        writeForceRow();
     }
     monitor.end();
     return 0;

@@ -87,6 +87,7 @@ public:
 
     double value() const { return value_; }
     long timeIndex() const { return index_; }
+    long startTimeIndex() const { return startIndex_; }  // the index the run started from (restarts continue it)
     double deltaT() const { return deltaT_; }
     double deltaT0() const { return deltaT0_; }
     double startTime() const { return startTimeValue_; }

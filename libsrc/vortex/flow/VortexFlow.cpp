@@ -367,10 +367,7 @@ VortexFlow::Impulse VortexFlow::totalImpulse(double t, const BoundaryState& b) c
     return {parameters_.rho * p, parameters_.rho * angular};
 }
 
-void VortexFlow::step(double dt) {
-    if (!(dt > 0.0)) throw FatalError("vortexPlate: time step must be positive");
-    const double t = time_;
-    // 1. the bound sheet at t, and the force from the change of impulse over the last step
+void VortexFlow::updateForce(double t) {
     boundary_ = solveBoundary(t, blobs_);
     sheetCirculation_ = 0.0;
     for (int j = 0; j < solver_.size(); ++j)
@@ -378,7 +375,6 @@ void VortexFlow::step(double dt) {
     if (freeSurface_ && freeSurface_->bodyAtMeanPosition()) {
         force_ = pressureForce(t);
         forceTime_ = t;
-        stepWithFreeSurface(t, dt);
         return;
     }
     const Impulse impulse = totalImpulse(t, boundary_);
@@ -396,6 +392,26 @@ void VortexFlow::step(double dt) {
     angularImpulse_ = impulse.angular;
     impulseTime_ = t;
     haveImpulse_ = true;
+}
+
+void VortexFlow::evaluateForceAtEnd() {
+    updateForce(time_);
+    if (freeSurface_) return;  // the pressure integration is the unbounded fluid's
+    // the pressure force's value at the end, without the blobs the next step would release
+    std::vector<Vec2> u;
+    if (blobs_.size() > 0) velocities(blobs_.position, time_, boundary_, u);
+    updateBernoulliForce(time_, boundary_, u);
+}
+
+void VortexFlow::step(double dt) {
+    if (!(dt > 0.0)) throw FatalError("vortexPlate: time step must be positive");
+    const double t = time_;
+    // 1. the bound sheet at t, and the force from the change of impulse over the last step
+    updateForce(t);
+    if (freeSurface_ && freeSurface_->bodyAtMeanPosition()) {
+        stepWithFreeSurface(t, dt);
+        return;
+    }
 
     // 2. vorticity creation
     const CreationContext context{bodyContour(t),   motion_->position(t),      boundary_.slip,  dt,

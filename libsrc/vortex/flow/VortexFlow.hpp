@@ -95,6 +95,10 @@ public:
     std::size_t lastMerged() const { return lastMerged_; }
 
     void step(double dt);
+    // The force, moment and pressure force over the last step, at the end of a run: step() evaluates each step's
+    // at the start of the next, so without this a run's record stops one step short. Changes no state that the
+    // next step() or a restart reads differently (the next step evaluates the same interval again).
+    void evaluateForceAtEnd();
 
     // The state between steps, for a restart (VortexFlowState.hpp), and its restoration before the next step.
     // restoreState throws FatalError if the surface state does not fit this flow's free surface (or its absence).
@@ -130,6 +134,7 @@ public:
     }
     // Velocity of the fluid at points (both parts), for output and tests.
     void velocities(const std::vector<Vec2>& points, double t, const BoundaryState& b, std::vector<Vec2>& u) const;
+    void updateForce(double t);  // the bound sheet at t and the force over the step that ends at t
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs) const { return solveBoundary(t, blobs, surface_); }
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs, const SurfaceState& surface) const;
     // The linear pressure force rho int (dphi/dt) n ds at time t (mean-position body under a free surface).

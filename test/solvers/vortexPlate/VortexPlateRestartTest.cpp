@@ -9,6 +9,7 @@
 // The solver binary runs as a user runs it (OP_VORTEXPLATE, given by CMake).
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -45,6 +46,37 @@ std::string rows(const fs::path& file) {
     const std::string text = readText(file);
     REQUIRE(text.rfind('#', 0) == 0);
     return text.substr(text.find('\n') + 1);
+}
+
+// The row's tab-separated columns.
+std::vector<std::string> columns(const std::string& row) {
+    std::vector<std::string> c;
+    std::istringstream in(row);
+    for (std::string item; std::getline(in, item, '\t');) c.push_back(item);
+    return c;
+}
+
+// A run stopped at t and continued: the first run's last row (the force over the step that ends at t, evaluated at
+// its end) equals the straight run's row for that step in the force, the motion, the moment and the angle; its blob
+// columns (count, circulations, Kelvin correction) and the pressure force are the state at t, where the straight run's
+// row, written a step later, has them after the next release. Every other row is the same, byte for byte.
+void checkContinuedRows(const std::string& first, const std::string& second, const std::string& straight) {
+    std::vector<std::string> a, b;
+    std::istringstream inA(first + second), inB(straight);
+    for (std::string row; std::getline(inA, row);) a.push_back(row);
+    for (std::string row; std::getline(inB, row);) b.push_back(row);
+    REQUIRE(a.size() == b.size());
+    const std::size_t boundary = static_cast<std::size_t>(std::count(first.begin(), first.end(), '\n')) - 1;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        INFO("row " << i << " (the first run's last: " << boundary << ")");
+        if (i != boundary) {
+            CHECK(a[i] == b[i]);
+            continue;
+        }
+        const std::vector<std::string> x = columns(a[i]), y = columns(b[i]);
+        REQUIRE(x.size() == y.size());
+        for (std::size_t c : {0, 1, 2, 3, 4, 5, 6, 7, 8, 14, 15}) CHECK(x[c] == y[c]);
+    }
 }
 
 struct VortexPlateCase {
@@ -122,8 +154,8 @@ void checkRestartContinuesBitForBit(const std::string& freeSurface, double delta
     }
     // the restarted run's rows go to postProcessing/<name>/0.5/ and continue the first run's exactly
     const fs::path forces = restarted.dir / "postProcessing" / "forces";
-    CHECK(rows(forces / "0" / "force.dat") + rows(forces / "0.5" / "force.dat") ==
-          rows(straight.dir / "postProcessing" / "forces" / "0" / "force.dat"));
+    checkContinuedRows(rows(forces / "0" / "force.dat"), rows(forces / "0.5" / "force.dat"),
+                       rows(straight.dir / "postProcessing" / "forces" / "0" / "force.dat"));
     if (freeSurface == linearSurface) {
         const fs::path surface = restarted.dir / "postProcessing" / "freeSurface";
         CHECK(rows(surface / "0" / "surface.dat") + rows(surface / "0.5" / "surface.dat") ==
