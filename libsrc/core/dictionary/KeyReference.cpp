@@ -49,7 +49,7 @@ std::string comment(const KeyDescription& k) {
     if (k.range) c += " (" + k.range->describe() + ")";
     if (k.optional) c += " (optional)";
     if (!k.alternativeTo.empty()) c += " (instead of " + k.alternativeTo + ")";
-    if (!k.onlyWith.empty()) c += " (read with type " + k.onlyWith + ")";
+    if (!k.onlyWith.empty()) c += " (read with type " + k.onlyWith + ")";  // space-separated types
     return c;
 }
 
@@ -180,6 +180,24 @@ std::string KeyReference::annotated(bool withOptional) const {
     return os.str();
 }
 
+// The `type` the annotated file shows in the dictionary `prefix` ("" where it has none): its default or example, or
+// with the optional parts shown, the first other type that some of its keys are read with (onlyWith), so that the
+// test reads those keys too.
+std::string KeyReference::shownType(const std::string& prefix, bool withOptional) const {
+    std::string type;
+    for (const KeyDescription& k : keys)
+        if (k.name == prefix + "type") type = k.fallback.empty() ? k.example : k.fallback;
+    if (type.empty() || !withOptional) return type;
+    for (const KeyDescription& k : keys) {
+        if (k.onlyWith.empty() || k.name.compare(0, prefix.size(), prefix) != 0 ||
+            k.name.find('/', prefix.size()) != std::string::npos)
+            continue;
+        const std::string first = k.onlyWith.substr(0, k.onlyWith.find(' '));
+        if ((" " + k.onlyWith + " ").find(" " + type + " ") == std::string::npos) return first;
+    }
+    return type;
+}
+
 // The keys directly under `prefix` ("" or "kernel/"), sub-dictionaries with their keys inside their braces.
 void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const std::string& indent,
                              bool withOptional) const {
@@ -191,15 +209,12 @@ void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const 
             os << indent << "// " << name << ": " << k.meaning << " (instead of " << k.aliasOf << ")\n";
             continue;
         }
-        const bool commented = !k.alternativeTo.empty() || ((k.optional || !k.onlyWith.empty()) && !withOptional);
+        const std::string type = shownType(prefix, withOptional);
+        const bool applies = k.onlyWith.empty() || (" " + k.onlyWith + " ").find(" " + type + " ") != std::string::npos;
+        const bool commented = !k.alternativeTo.empty() || (k.optional && !withOptional) || !applies;
         const std::string lead = indent + (commented ? "// " : "");
         const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes them
-        std::string value = k.fallback.empty() ? k.example : k.fallback;
-        if (name == "type" && withOptional)  // the type that the keys read only with it need
-            for (const KeyDescription& sibling : keys)
-                if (!sibling.onlyWith.empty() && sibling.name.compare(0, prefix.size(), prefix) == 0 &&
-                    sibling.name.find('/', prefix.size()) == std::string::npos)
-                    value = sibling.onlyWith;
+        const std::string value = name == "type" && !type.empty() ? type : k.fallback.empty() ? k.example : k.fallback;
         const std::string shown = name.front() == '<' ? k.example : name;  // a name the user chooses
         const std::string entry = lead + (dictionary ? shown : padded(shown, 16) + value + ";");
         const std::size_t column = std::max<std::size_t>(36, entry.size() + 1);

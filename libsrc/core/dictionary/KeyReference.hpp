@@ -39,7 +39,8 @@ struct KeyDescription {
     bool optional = false;  // absent by default (shown commented out in the annotated file): a sub-dictionary, or a
                             // key whose default is computed from other settings
     std::string alternativeTo{};  // given instead of that key, never with it (shown commented out)
-    std::string onlyWith{};       // read only when the sibling `type` is this (shown commented out otherwise)
+    std::string onlyWith{};       // read only when the sibling `type` is one of these (space-separated; shown
+                                  // commented out otherwise)
 };
 
 class KeyReference {
@@ -93,6 +94,7 @@ public:
     std::string markdown() const;
 
 private:
+    std::string shownType(const std::string& prefix, bool withOptional) const;
     void writeKeys(std::ostream& os, const std::string& prefix, const std::string& indent, bool withOptional) const;
 };
 

@@ -1,5 +1,7 @@
 #include "vortex/case/VortexCase.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -65,16 +67,79 @@ void checkBodyStaysInTank(const BodyContour& contour, const BodyMotion& motion, 
 
 }  // namespace
 
+const KeyReference& bodyPropertiesKeys() {
+    static const KeyReference& reference = []() -> const KeyReference& {
+        std::vector<KeyDescription> keys{
+            {.name = "body", .type = "dictionary", .meaning = "the body's shape, centred on the origin"},
+            {.name = "body/type",
+             .type = "word",
+             .example = "flatPlate",
+             .choices = {"circle", "flatPlate"},
+             .meaning = "flatPlate: a plate with rounded ends (the seed's); circle: a cylinder"},
+        };
+        for (auto* part : {&flatPlateKeys, &circleKeys, &bodyMotionKeys})
+            for (KeyDescription& k : (*part)()) keys.push_back(std::move(k));
+        return KeyReference::add({
+            .name = "bodyProperties",
+            .file = "constant/bodyProperties",
+            .summary = "The body and its forced motion",
+            .usedBy = {"vortexPlate"},
+            .keys = std::move(keys),
+            .reader =
+                [](const Dictionary& d) {
+                    (void)selectBodyShape(d.subDict("body"));
+                    (void)selectBodyMotion(d.subDict("motion"));
+                },
+        });
+    }();
+    return reference;
+}
+
+const KeyReference& vortexFluidPropertiesKeys() {
+    static const KeyReference& reference = KeyReference::add({
+        .name = "vortexFluidProperties",
+        .file = "constant/fluidProperties",
+        .summary = "vortexPlate's water",
+        .usedBy = {"vortexPlate"},
+        .keys =
+            {
+                {.name = "rho",
+                 .type = "scalar",
+                 .example = "1000",
+                 .range = greaterThan(0),
+                 .units = "kg/m^3",
+                 .meaning = "the density (a dimension set before the value is checked)"},
+                {.name = "nu",
+                 .type = "scalar",
+                 .example = "1e-6",
+                 .range = atLeast(0),
+                 .units = "m^2/s",
+                 .meaning = "the kinematic viscosity the diffusion spreads vorticity with (0: inviscid)"},
+            },
+        .reader = [](const Dictionary& d) { (void)readVortexFluid(d); },
+    });
+    return reference;
+}
+
+namespace {
+
+const bool described = (bodyPropertiesKeys(), vortexFluidPropertiesKeys(), true);
+
+}  // namespace
+
+VortexFlowParameters readVortexFluid(const Dictionary& fluid) {
+    VortexFlowParameters p;
+    p.rho = vortexFluidPropertiesKeys().getDimensioned(fluid, "rho", DimensionSet(1, -3, 0, 0, 0, 0, 0));
+    p.nu = vortexFluidPropertiesKeys().getDimensioned(fluid, "nu", DimensionSet(0, 2, -1, 0, 0, 0, 0));
+    return p;
+}
+
 VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime) {
     const Dictionary fluid = readFile(caseDir / "constant" / "fluidProperties");
     const Dictionary body = readFile(caseDir / "constant" / "bodyProperties");
     const Dictionary schemes = readFile(caseDir / "system" / "vortexSchemes");
 
-    VortexFlowParameters p;
-    p.rho = fluid.getDimensioned("rho", DimensionSet(1, -3, 0, 0, 0, 0, 0));
-    p.nu = fluid.getDimensioned("nu", DimensionSet(0, 2, -1, 0, 0, 0, 0));
-    if (!(p.rho > 0.0)) fluid.failAt("rho", "must be > 0");
-    if (p.nu < 0.0) fluid.failAt("nu", "must be >= 0");
+    VortexFlowParameters p = readVortexFluid(fluid);
 
     auto shape = selectBodyShape(body.subDict("body"));
     auto motion = selectBodyMotion(body.subDict("motion"));

@@ -21,6 +21,9 @@ struct VortexCase {
     std::string summary;                // one line per model, for the log
 };
 
+// constant/fluidProperties: rho and nu (vortexFluidPropertiesKeys(), VortexKeys.hpp).
+VortexFlowParameters readVortexFluid(const Dictionary& fluid);
+
 VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime);
 
 }  // namespace op::vortex

@@ -1,5 +1,7 @@
 #include "vortex/motion/BodyMotion.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -9,10 +11,11 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 std::unique_ptr<BodyMotion> harmonicFromDict(const Dictionary& dict, const Vec2& direction) {
-    const double h = dict.getOrDefault<double>("submergence", 0.0, atLeast(0.0));
-    const double A = dict.get<double>("amplitude", atLeast(0.0));
-    const double T = dict.get<double>("period", greaterThan(0.0));
-    const double rampPeriods = dict.getOrDefault<double>("rampPeriods", 1.0, atLeast(0.0));
+    const KeyReference& keys = bodyPropertiesKeys();
+    const double h = keys.get<double>(dict, "motion/submergence");
+    const double A = keys.get<double>(dict, "motion/amplitude");
+    const double T = keys.get<double>(dict, "motion/period");
+    const double rampPeriods = keys.get<double>(dict, "motion/rampPeriods");
     return std::make_unique<HarmonicMotion>(Vec2(0.0, -h), direction, A, T, rampPeriods * T);
 }
 
@@ -21,14 +24,51 @@ const bool registeredHeave =
 const bool registeredSway =
     BodyMotionRegistry::add("sway", [](const Dictionary& dict) { return harmonicFromDict(dict, Vec2(1.0, 0.0)); });
 const bool registeredRoll = BodyMotionRegistry::add("roll", [](const Dictionary& dict) -> std::unique_ptr<BodyMotion> {
-    const double h = dict.getOrDefault<double>("submergence", 0.0, atLeast(0.0));
-    const double degrees = dict.get<double>("amplitude", between(0.0, 90.0));  // [deg]
-    const double T = dict.get<double>("period", greaterThan(0.0));
-    const double rampPeriods = dict.getOrDefault<double>("rampPeriods", 1.0, atLeast(0.0));
+    const KeyReference& keys = bodyPropertiesKeys();
+    const double h = keys.get<double>(dict, "motion/submergence");
+    const double degrees = keys.require<double>(dict, "motion/amplitude", between(0.0, 90.0));  // [deg]
+    const double T = keys.get<double>(dict, "motion/period");
+    const double rampPeriods = keys.get<double>(dict, "motion/rampPeriods");
     return std::make_unique<RollMotion>(Vec2(0.0, -h), degrees * pi / 180.0, T, rampPeriods * T);
 });
 
 }  // namespace
+
+std::vector<KeyDescription> bodyMotionKeys() {
+    return {
+        {.name = "motion", .type = "dictionary", .meaning = "the body's forced motion"},
+        {.name = "motion/type",
+         .type = "word",
+         .example = "heave",
+         .choices = {"heave", "sway", "roll"},
+         .meaning = "heave: vertical, sway: horizontal, a sinusoid about the mean position; roll: a sinusoidal angle"},
+        {.name = "motion/submergence",
+         .type = "scalar",
+         .fallback = "0",
+         .range = atLeast(0),
+         .units = "m",
+         .meaning = "the depth of the body's centre below the still-water line (z = 0)"},
+        {.name = "motion/amplitude",
+         .type = "scalar",
+         .example = "0.159",
+         .range = atLeast(0),
+         .units = "m or deg",
+         .meaning = "heave and sway: the displacement amplitude [m] (KC = 2 pi A / B); roll: the angle [deg], at "
+                    "most 90"},
+        {.name = "motion/period",
+         .type = "scalar",
+         .example = "2",
+         .range = greaterThan(0),
+         .units = "s",
+         .meaning = "the motion's period T"},
+        {.name = "motion/rampPeriods",
+         .type = "scalar",
+         .fallback = "1",
+         .range = atLeast(0),
+         .units = "-",
+         .meaning = "the amplitude ramps up smoothly over this many periods"},
+    };
+}
 
 std::unique_ptr<BodyMotion> selectBodyMotion(const Dictionary& dict) {
     return BodyMotionRegistry::select(dict, "type", dict);

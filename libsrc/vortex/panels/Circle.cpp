@@ -1,5 +1,7 @@
 #include "vortex/panels/Circle.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -9,7 +11,26 @@ namespace op::vortex {
 static const bool registered = BodyShapeRegistry::add<Circle>("circle");
 
 Circle::Circle(const Dictionary& dict)
-    : Circle(dict.get<double>("radius", greaterThan(0.0)), dict.get<int>("panels", atLeast(8))) {}
+    : Circle(bodyPropertiesKeys().get<double>(dict, "body/radius"),
+             bodyPropertiesKeys().get<int>(dict, "body/panels")) {}
+
+std::vector<KeyDescription> circleKeys() {
+    return {
+        {.name = "body/radius",
+         .type = "scalar",
+         .example = "0.5",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the cylinder's radius",
+         .onlyWith = "circle"},
+        {.name = "body/panels",
+         .type = "integer",
+         .example = "64",
+         .range = atLeast(8),
+         .meaning = "panels round it",
+         .onlyWith = "circle"},
+    };
+}
 
 Circle::Circle(double radius, int panels) : radius_(radius), panels_(panels) {}
 

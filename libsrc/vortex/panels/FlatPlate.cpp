@@ -1,5 +1,7 @@
 #include "vortex/panels/FlatPlate.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -8,9 +10,42 @@ namespace op::vortex {
 
 static const bool registered = BodyShapeRegistry::add<FlatPlate>("flatPlate");
 
+std::vector<KeyDescription> flatPlateKeys() {
+    return {
+        {.name = "body/width",
+         .type = "scalar",
+         .example = "1",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the plate's breadth B",
+         .onlyWith = "flatPlate"},
+        {.name = "body/thickness",
+         .type = "scalar",
+         .example = "0.02",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "its thickness, below the width (rounded ends)",
+         .onlyWith = "flatPlate"},
+        {.name = "body/facePanels",
+         .type = "integer",
+         .example = "25",
+         .range = atLeast(4),
+         .meaning = "panels on each face",
+         .onlyWith = "flatPlate"},
+        {.name = "body/endPanels",
+         .type = "integer",
+         .fallback = "2",
+         .range = atLeast(1),
+         .meaning = "panels round each end",
+         .onlyWith = "flatPlate"},
+    };
+}
+
 FlatPlate::FlatPlate(const Dictionary& dict)
-    : FlatPlate(dict.get<double>("width", greaterThan(0.0)), dict.get<double>("thickness", greaterThan(0.0)),
-                dict.get<int>("facePanels", atLeast(4)), dict.getOrDefault<int>("endPanels", 2, atLeast(1))) {
+    : FlatPlate(bodyPropertiesKeys().get<double>(dict, "body/width"),
+                bodyPropertiesKeys().get<double>(dict, "body/thickness"),
+                bodyPropertiesKeys().get<int>(dict, "body/facePanels"),
+                bodyPropertiesKeys().get<int>(dict, "body/endPanels")) {
     if (thickness_ >= width_) dict.failAt("thickness", "must be smaller than the width for a plate");
 }
 
