@@ -23,8 +23,9 @@ Dictionary readFile(const std::filesystem::path& file) {
 // The body's extent over its whole motion must stay in the water, below the vortex elements' clearance under the
 // still-water line (else blobs released above it would be put back into it), inside the walls and off the bottom:
 // checked before a run, so that an impossible amplitude is refused before any output is written.
+// Without vorticity creation no vortex element exists, and only the still-water line itself bounds the body.
 void checkBodyStaysInTank(const BodyContour& contour, const BodyMotion& motion, const FreeSurface& surface,
-                          const Dictionary& motionDict) {
+                          bool releasesVortices, const Dictionary& motionDict) {
     double top = -1e300, bottom = 1e300, side = 0.0;
     for (const Panel& p : contour.panels)
         for (const Vec2& x : {p.start, p.end}) {
@@ -40,22 +41,26 @@ void checkBodyStaysInTank(const BodyContour& contour, const BodyMotion& motion, 
     }
     const Vec2 mean = motion.meanPosition(), excursion = motion.excursion();
     const double highest = mean.y() + excursion.y() + top, lowest = mean.y() - excursion.y() + bottom;
-    const double ceiling = -surface.vortexClearance();
+    const double clearance = releasesVortices ? surface.vortexClearance() : 0.0;
+    const double ceiling = -clearance;
+    const std::string below =
+        releasesVortices ? "the vortex elements' clearance under the still-water line" : "the still-water line";
     const Tank& tank = surface.tank();
     auto metres = [](double v) { return std::to_string(v) + " m"; };
     if (mean.y() + top >= ceiling)
         motionDict.failAt("submergence", "the body's top at its mean position, z = " + metres(mean.y() + top) +
-                                             ", is not below the vortex elements' clearance under the still-water "
-                                             "line, z = " +
-                                             metres(ceiling) + " (freeSurface/vortexClearance)");
+                                             ", is not below " + below + ", z = " + metres(ceiling) +
+                                             (releasesVortices ? " (freeSurface/vortexClearance)" : ""));
     if (highest >= ceiling)
         motionDict.failAt(
             excursion.y() > 0.0 ? "amplitude" : "submergence",
             "the body's top would rise to z = " + metres(highest) + ", above z = " + metres(ceiling) +
-                " (the still-water line less freeSurface/vortexClearance " + metres(surface.vortexClearance()) +
-                "): the plate would leave the water or bury the vortex elements above it; keep the amplitude below " +
-                metres(ceiling - mean.y() - top) +
-                " at this submergence, or reduce vortexClearance in system/vortexSchemes");
+                (releasesVortices
+                     ? " (the still-water line less freeSurface/vortexClearance " + metres(surface.vortexClearance()) +
+                           "): the plate would leave the water or bury the vortex elements above it"
+                     : " (the still-water line): the plate would leave the water") +
+                "; keep the amplitude below " + metres(ceiling - mean.y() - top) + " at this submergence" +
+                (releasesVortices ? ", or reduce vortexClearance in system/vortexSchemes" : ""));
     if (lowest <= -tank.depth)
         motionDict.failAt(excursion.y() > 0.0 ? "amplitude" : "submergence",
                           "the body's bottom would reach z = " + metres(lowest) + ", the tank is " +
@@ -222,7 +227,7 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
       << "\n";
     s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
-    if (freeSurface) checkBodyStaysInTank(contour, *motion, *freeSurface, body.subDict("motion"));
+    if (freeSurface) checkBodyStaysInTank(contour, *motion, *freeSurface, creation->releases(), body.subDict("motion"));
     c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
                                           std::move(creation), std::move(diffusion), p, startTime);
     try {

@@ -229,10 +229,21 @@ TEST_CASE("a body that would leave the water, bury the vortex elements or hit th
                               Catch::Contains("keep the amplitude below 0.190000 m"));  // 0.25 - 0.05 - e/2
     }
     {
-        TemporaryCase c("none", "    type linear;\n" + tankKeys,
+        TemporaryCase c("faceSheetAndCorners", "    type linear;\n" + tankKeys,
                         "type heave; submergence 0.25; amplitude 0; period 2;");
         CHECK_THROWS_WITH(readVortexCase(c.dir, 0.0),
                           Catch::Contains("motion/submergence") && Catch::Contains("freeSurface/vortexClearance"));
+    }
+    {
+        // without vorticity creation there is no vortex element to keep clear: the still-water line bounds the body
+        TemporaryCase inside("none", "    type linear;\n" + tankKeys,
+                             "type heave; submergence 0.25; amplitude 0; period 2;");
+        CHECK(readVortexCase(inside.dir, 0.0).flow->freeSurface());
+        TemporaryCase out("none", "    type linear;\n" + tankKeys,
+                          "type heave; submergence 0.25; amplitude 0.3; period 2;");
+        CHECK_THROWS_WITH(readVortexCase(out.dir, 0.0), Catch::Contains("motion/amplitude") &&
+                                                            Catch::Contains("(the still-water line)") &&
+                                                            !Catch::Contains("vortexClearance"));
     }
     {
         TemporaryCase c("none", surface, "type heave; submergence 3.9; amplitude 0.1; period 2;");
