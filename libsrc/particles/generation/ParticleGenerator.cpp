@@ -21,6 +21,7 @@ GeneratorSettings readGeneratorSettings(const Dictionary& dict) {
     GeneratorSettings s;
     s.dimension = readDimension(dict);
     s.spacing = dict.get<double>("spacing", greaterThan(0));
+    s.maxParticles = dict.getOrDefault<double>("maxParticles", 2e7, greaterThan(0));
     if (const Dictionary* k = dict.subDictPtr("kernel")) {
         const std::string type = k->getChoice("type", kernelNames());
         const double hdx = k->get<double>("hdx", greaterThan(0));
@@ -203,12 +204,19 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
                 }
             }
             long ilo[Dim], ihi[Dim], idx[Dim];
+            double latticePoints = 1;  // in the region's bounding box: what the loop below visits
+            for (int d = 0; d < Dim; ++d) latticePoints *= (hi[d] - lo[d]) / dx + 3;
+            if (!(latticePoints + static_cast<double>(points.size()) <= g.settings.maxParticles)) {
+                std::ostringstream os;
+                os << "region '" << info.name << "' at spacing " << dx << " m spans " << latticePoints
+                   << " lattice points (its bounding box), with the earlier regions' " << points.size()
+                   << " particles over maxParticles " << g.settings.maxParticles
+                   << "; check spacing, or raise maxParticles in this dictionary if you mean it";
+                rd.fail(os.str());
+            }
             for (int d = 0; d < Dim; ++d) {
                 ilo[d] = static_cast<long>(std::floor((lo[d] - origin[d]) / dx - 0.5)) - 1;
                 ihi[d] = static_cast<long>(std::ceil((hi[d] - origin[d]) / dx)) + 1;
-                if (ihi[d] - ilo[d] > (1L << 20))
-                    rd.fail("region '" + info.name +
-                            "' spans more than a million particles along one axis; check spacing");
             }
             for (int d = 0; d < Dim; ++d) idx[d] = ilo[d];
             while (true) {

@@ -44,6 +44,7 @@ struct GeneratorSettings {
     double spacing = 0;
     int wallLayers = 0;
     double supportRadius = 0;
+    double maxParticles = 2e7;  // lattice points a run may visit; above it genParticles refuses (maxParticles)
 };
 
 // Reads `dimension` only, so the caller can pick the 2D or 3D generator.

@@ -1,4 +1,5 @@
-// Particle generation: exact lattice counts (including the seed's push-jig counts), shapes, subtraction, fields, errors.
+// Particle generation: exact lattice counts (including the seed's push-jig counts), shapes, subtraction, fields,
+// errors.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
@@ -66,18 +67,26 @@ TEST_CASE("the seed's push-jig plate and jig at 5 mm give 9251 and 275 particles
 
 TEST_CASE("curved shapes and subtraction fill the right area", "[generator]") {
     const double dx = 0.01, r = 0.3;
-    const auto circle = generate<2>("dimension 2; spacing 0.01; regions { c { type circle; kind fluid; centre (0 0); radius 0.3; } }");
+    const auto circle =
+        generate<2>("dimension 2; spacing 0.01; regions { c { type circle; kind fluid; centre (0 0); radius 0.3; } }");
     CHECK(circle.particles.size() == Approx(M_PI * r * r / (dx * dx)).epsilon(0.01));
-    const auto holed = generate<2>(R"(dimension 2; spacing 0.01; regions { b { type box; kind solid; min (-0.5 -0.5); max (0.5 0.5);
+    const auto holed =
+        generate<2>(R"(dimension 2; spacing 0.01; regions { b { type box; kind solid; min (-0.5 -0.5); max (0.5 0.5);
         subtract { hole { type circle; centre (0 0); radius 0.3; } } } })");
     CHECK(holed.particles.size() == 100 * 100 - circle.particles.size());
-    const auto triangle = generate<2>("dimension 2; spacing 0.01; regions { t { type polygon; kind fluid; points ((0 0) (1 0) (0 1)); } }");
+    const auto triangle = generate<2>(
+        "dimension 2; spacing 0.01; regions { t { type polygon; kind fluid; points ((0 0) (1 0) (0 1)); } }");
     CHECK(triangle.particles.size() == Approx(0.5 / (dx * dx)).epsilon(0.015));
-    const auto sphere = generate<3>("dimension 3; spacing 0.02; regions { s { type sphere; kind rigid; centre (0 0 0); radius 0.2; } }");
+    const auto sphere = generate<3>(
+        "dimension 3; spacing 0.02; regions { s { type sphere; kind rigid; centre (0 0 0); radius 0.2; } }");
     CHECK(sphere.particles.size() == Approx(4.0 / 3.0 * M_PI * 0.008 / 8e-6).epsilon(0.02));
-    const auto cyl = generate<3>("dimension 3; spacing 0.02; regions { c { type cylinder; kind solid; point1 (0 0 0); point2 (0 0 0.4); radius 0.2; } }");
+    const auto cyl = generate<3>(
+        "dimension 3; spacing 0.02; regions { c { type cylinder; kind solid; point1 (0 0 0); point2 (0 0 0.4); radius "
+        "0.2; } }");
     CHECK(cyl.particles.size() == Approx(M_PI * 0.04 * 0.4 / 8e-6).epsilon(0.02));
-    const auto prism = generate<3>("dimension 3; spacing 0.02; regions { p { type extrudedPolygon; kind solid; points ((0 0) (0.4 0) (0.4 0.4) (0 0.4)); zMin 0; zMax 0.2; } }");
+    const auto prism = generate<3>(
+        "dimension 3; spacing 0.02; regions { p { type extrudedPolygon; kind solid; points ((0 0) (0.4 0) (0.4 0.4) (0 "
+        "0.4)); zMin 0; zMax 0.2; } }");
     CHECK(prism.particles.size() == 20 * 20 * 10);
 }
 
@@ -97,23 +106,38 @@ TEST_CASE("generation errors name the file, the line and the key", "[generator]"
         }
         return std::string("no error");
     };
-    const std::string unknownShape = message("dimension 2;\nspacing 0.1;\nregions\n{\n  a { type cube; kind fluid; }\n}\n");
+    const std::string unknownShape =
+        message("dimension 2;\nspacing 0.1;\nregions\n{\n  a { type cube; kind fluid; }\n}\n");
     CHECK_THAT(unknownShape, Catch::Contains("genParticlesDict") && Catch::Contains(":5:") && Catch::Contains("type") &&
                                  Catch::Contains("box") && Catch::Contains("polygon"));
-    const std::string badKind = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind liquid; min (0 0); max (1 1); } }\n");
+    const std::string badKind =
+        message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind liquid; min (0 0); max (1 1); } }\n");
     CHECK_THAT(badKind, Catch::Contains("kind") && Catch::Contains("fluid") && Catch::Contains(":3:"));
-    const std::string empty = message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
+    const std::string empty =
+        message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
     CHECK_THAT(empty, Catch::Contains("holds no particle"));
-    const std::string badField = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 5); } } }\n");
+    const std::string badField = message(
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 "
+        "5); } } }\n");
     CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("fields/u") && Catch::Contains("found 5"));
-    const std::string misspelt = message("dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
+    const std::string misspelt = message(
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
     CHECK_THAT(misspelt, Catch::Contains("materal") && Catch::Contains("material"));
+    // spacing 1e-6 in a metre square: 1e12 lattice points refused at once (it ran for minutes with no output)
+    const std::string tooMany =
+        message("dimension 2;\nspacing 1e-6;\nregions\n{\n  a { type box; kind fluid; min (0 0); max (1 1); }\n}\n");
+    CHECK_THAT(tooMany, Catch::Contains(":5:") && Catch::Contains("region 'a'") && Catch::Contains("1e+12") &&
+                            Catch::Contains("maxParticles 2e+07"));
+    CHECK(generate<2>("dimension 2;\nspacing 1e-3;\nmaxParticles 2e6;\nregions { a { type box; kind fluid; min (0 0); "
+                      "max (1 1); } }\n")
+              .particles.size() == 1000000);  // a limit the user raised
     const std::string badDim = message("dimension 4;\nspacing 0.1;\nregions {}\n");
     CHECK_THAT(badDim, Catch::Contains("dimension") && Catch::Contains(":1:"));
 }
 
 TEST_CASE("the annotated genParticlesDict users copy is valid", "[generator]") {
-    const auto d = Dictionary::fromFile(std::filesystem::path(OP_SOURCE_DIR) / "etc/caseDicts/annotated/genParticlesDict");
+    const auto d =
+        Dictionary::fromFile(std::filesystem::path(OP_SOURCE_DIR) / "etc/caseDicts/annotated/genParticlesDict");
     const auto g = op::generateParticles<2>(d, ".");
     d.checkUnused({"FoamFile"});
     const double holeArea = M_PI * 0.01;
@@ -144,6 +168,6 @@ TEST_CASE("the generator says where the lattice puts a face the dictionary gives
     CHECK_THAT(notes[0], Catch::Contains("'offLattice'") && Catch::Contains("lower x face is at 2.24") &&
                              Catch::Contains("given 2.25"));
     CHECK_THAT(notes[1], Catch::Contains("upper x face is at 2.74"));
-    CHECK_THAT(notes[2], Catch::Contains("'walls'") && Catch::Contains("upper x face is at 1") &&
-                             Catch::Contains("given 1.01"));
+    CHECK_THAT(notes[2],
+               Catch::Contains("'walls'") && Catch::Contains("upper x face is at 1") && Catch::Contains("given 1.01"));
 }
