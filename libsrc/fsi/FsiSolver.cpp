@@ -9,9 +9,58 @@
 
 namespace op {
 
+const KeyReference& couplingPropertiesKeys() {
+    static const KeyReference& reference = KeyReference::add({
+        .name = "couplingProperties",
+        .file = "constant/couplingProperties",
+        .summary = "How fsiCoupled's fluid and solid meet and are stepped",
+        .usedBy = {"fsiCoupled"},
+        .keys =
+            {
+                {.name = "wettedBodies",
+                 .type = "list of words",
+                 .example = "(solid)",
+                 .meaning = "the solid bodies (constant/solidProperties bodies { }) the fluid sees as moving walls "
+                            "(default: all)",
+                 .optional = true},
+                {.name = "subSteps",
+                 .type = "integer or auto",
+                 .fallback = "auto",
+                 .range = between(1, 100000),
+                 .meaning = "solid steps per fluid step; auto: from both stable steps and solidCourant"},
+                {.name = "solidCourant",
+                 .type = "scalar",
+                 .fallback = "0.5",
+                 .range = between(1e-3, 1),
+                 .units = "-",
+                 .meaning = "with subSteps auto: the solid step as this fraction of its stable one"},
+                {.name = "maxSubSteps",
+                 .type = "integer",
+                 .fallback = "10000",
+                 .range = between(1, 100000000),
+                 .meaning = "a fluid step that needs more sub-steps stops the run with the likely cause"},
+                {.name = "wallAcceleration",
+                 .type = "word",
+                 .fallback = "zero",
+                 .choices = {"zero", "mean"},
+                 .meaning = "the solid's acceleration in the fluid's wall pressure: zero (stable for light bodies) or "
+                            "its mean over the last step (explicit added mass)"},
+            },
+        .reader = [](const Dictionary& d) { (void)readCouplingSettings(d, {"solid"}); },
+    });
+    return reference;
+}
+
+namespace {
+
+const bool described = (couplingPropertiesKeys(), true);
+
+}  // namespace
+
 CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<std::string>& bodyNames) {
+    const KeyReference& keys = couplingPropertiesKeys();
     CouplingSettings s;
-    s.wettedBodies = dict.getOrDefault<std::vector<std::string>>("wettedBodies", bodyNames);
+    s.wettedBodies = keys.getOr<std::vector<std::string>>(dict, "wettedBodies", bodyNames, Range{});
     for (const auto& b : s.wettedBodies)
         if (std::find(bodyNames.begin(), bodyNames.end(), b) == bodyNames.end()) {
             std::string valid;
@@ -19,12 +68,12 @@ CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<
             dict.failAt("wettedBodies", "no solid body '" + b + "'; bodies: " + valid);
         }
     if (s.wettedBodies.empty()) dict.failAt("wettedBodies", "list at least one body: the fluid sees nothing else");
-    dict.markUsed("subSteps");  // a key read here, given or not (for the nearest-key hint)
+    keys.markUsed(dict, "subSteps");  // a key read here, given or not (for the nearest-key hint)
     const Entry* n = dict.findEntry("subSteps");
-    if (n && !n->startsWithWord("auto")) s.subSteps = dict.get<int>("subSteps", between(1, 100000));
-    s.solidCourant = dict.getOrDefault<double>("solidCourant", 0.5, between(1e-3, 1));
-    s.maxSubSteps = dict.getOrDefault<int>("maxSubSteps", 10000, between(1, 100000000));
-    s.wallAcceleration = dict.getChoice("wallAcceleration", {"zero", "mean"}, "zero") == "mean";
+    if (n && !n->startsWithWord("auto")) s.subSteps = keys.require<int>(dict, "subSteps", between(1, 100000));
+    s.solidCourant = keys.get<double>(dict, "solidCourant");
+    s.maxSubSteps = keys.get<int>(dict, "maxSubSteps");
+    s.wallAcceleration = keys.choice(dict, "wallAcceleration") == "mean";
     return s;
 }
 
@@ -34,8 +83,9 @@ FsiSolver<Dim>::FsiSolver(std::unique_ptr<DeltaSphSolver<Dim>> fluid, std::uniqu
     : fluid_(std::move(fluid)), solid_(std::move(solid)), settings_(settings) {
     fluid_->structure().useAcceleration(settings_.wallAcceleration);
     if (fluid_->structure().empty())
-        throw InputError("constant/couplingProperties: the wetted bodies have no particles; the fluid would see no "
-                         "structure");
+        throw InputError(
+            "constant/couplingProperties: the wetted bodies have no particles; the fluid would see no "
+            "structure");
 }
 
 template <int Dim>

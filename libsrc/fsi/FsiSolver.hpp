@@ -19,23 +19,16 @@
 #include <vector>
 
 #include "core/dictionary/Dictionary.hpp"
+#include "core/dictionary/KeyReference.hpp"
 #include "fluid/DeltaSphSolver.hpp"
 #include "solid/SolidSolver.hpp"
 
 namespace op {
 
-// constant/couplingProperties:
-//   wettedBodies  (plate);   the solid bodies the fluid sees (solidProperties bodies, or "solid" when it has none);
-//                            default: every body
-//   subSteps      auto;      solid steps per fluid step: auto (from both stable steps) or a whole number >= 1
-//   solidCourant  0.5;       with auto: the solid's steps are solidCourant h / (c_p + |u|max) at most
-//   maxSubSteps   10000;     with auto: a fluid step that would need more solid steps stops the run with a message
-//                            (a structure far stiffer than meant, or a solid particle thrown at speed)
-//   wallAcceleration zero;   the structure's acceleration in its images' Adami wall pressure: zero (the default)
-//                            or mean (its mean over the last step). mean is an explicit added-mass feedback
-//                            (StructureWalls.hpp): a floating block of density 500 rings by 0.13 m with it and
-//                            floats at its draft without it (tutorials/fsiCoupled/floatingBlock); a structure
-//                            heavier than the fluid it moves rings less with it (hydrostaticPlate selects it)
+// constant/couplingProperties' keys: couplingPropertiesKeys() below. wallAcceleration mean is an explicit added-mass
+// feedback (StructureWalls.hpp): a floating block of density 500 rings by 0.13 m with it and floats at its draft
+// without it (tutorials/fsiCoupled/floatingBlock); a structure heavier than the fluid it moves rings less with it
+// (hydrostaticPlate selects it).
 struct CouplingSettings {
     std::vector<std::string> wettedBodies;
     int subSteps = 0;  // 0: auto
@@ -44,6 +37,8 @@ struct CouplingSettings {
     bool wallAcceleration = false;  // mean (true) or zero
 };
 
+// constant/couplingProperties, each key described in couplingPropertiesKeys() (FsiSolver.cpp): -doc couplingProperties.
+const KeyReference& couplingPropertiesKeys();
 CouplingSettings readCouplingSettings(const Dictionary& dict, const std::vector<std::string>& bodyNames);
 
 template <int Dim>
