@@ -5,8 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/Error.hpp"
-
 namespace op {
 
 namespace {
@@ -98,11 +96,7 @@ const KeyDescription& KeyReference::key(const std::string& key) const {
 
 template <class T>
 T KeyReference::get(const Dictionary& d, const std::string& key) const {
-    const KeyDescription& k = this->key(key);
-    const std::string name = leaf(key);
-    if (required(k)) return k.range ? d.get<T>(name, *k.range) : d.get<T>(name);
-    const T fallback = parsed<T>(*this, k);
-    return k.range ? d.getOrDefault<T>(name, fallback, *k.range) : d.getOrDefault<T>(name, fallback);
+    return get<T>(d, key, this->key(key).range.value_or(Range{}));  // Range{}: any value
 }
 
 template <class T>
@@ -163,19 +157,13 @@ std::string KeyReference::annotated(bool withOptional) const {
        << location << "\";\n    object      " << object
        << ";\n}\n// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
     for (const std::string& line :
-         wrapped(summary + ". Every key of " + file + (scope.empty() ? "" : " (" + scope + ")") +
+         wrapped(summary + ". Every key of " + file +
                      " with its default, generated from the descriptions beside the code that reads them (-doc " +
                      name + "). Copy into a case and delete what you do not change.",
                  115))
         os << "// " << line << "\n";
     os << "\n";
-    if (scope.empty()) {
-        writeKeys(os, "", "", withOptional);
-    } else {
-        os << scope << "\n{\n";
-        writeKeys(os, "", "    ", withOptional);
-        os << "}\n";
-    }
+    writeKeys(os, "", "", withOptional);
     os << "\n// ************************************************************************* //\n";
     return os.str();
 }
@@ -201,6 +189,7 @@ std::string KeyReference::shownType(const std::string& prefix, bool withOptional
 // The keys directly under `prefix` ("" or "kernel/"), sub-dictionaries with their keys inside their braces.
 void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const std::string& indent,
                              bool withOptional) const {
+    const std::string type = shownType(prefix, withOptional);
     for (const KeyDescription& k : keys) {
         if (k.name.size() <= prefix.size() || k.name.compare(0, prefix.size(), prefix) != 0) continue;
         const std::string name = k.name.substr(prefix.size());
@@ -209,7 +198,6 @@ void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const 
             os << indent << "// " << name << ": " << k.meaning << " (instead of " << k.aliasOf << ")\n";
             continue;
         }
-        const std::string type = shownType(prefix, withOptional);
         const bool applies = k.onlyWith.empty() || (" " + k.onlyWith + " ").find(" " + type + " ") != std::string::npos;
         const bool commented = !k.alternativeTo.empty() || (k.optional && !withOptional) || !applies;
         const std::string lead = indent + (commented ? "// " : "");
@@ -233,8 +221,8 @@ void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const 
 
 std::string KeyReference::markdown() const {
     std::ostringstream os;
-    os << "## " << name << "\n\n`" << file << "`" << (scope.empty() ? "" : ", sub-dictionary `" + scope + "`") << ": "
-       << summary << ".\n\n| key | type | default | valid | units | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
+    os << "## " << name << "\n\n`" << file << "`: " << summary
+       << ".\n\n| key | type | default | valid | units | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
     for (const KeyDescription& k : keys) {
         std::string valid;
         for (const std::string& choice : k.choices) valid += (valid.empty() ? "" : " \\| ") + choice;
@@ -257,10 +245,10 @@ std::vector<const KeyReference*> keyReferencesOf(const std::string& application)
     return result;
 }
 
-#define OP_KEY_REFERENCE_INSTANTIATE(T)                                                         \
-    template T KeyReference::get<T>(const Dictionary&, const std::string&) const;               \
-    template T KeyReference::get<T>(const Dictionary&, const std::string&, const Range&) const; \
-    template T KeyReference::require<T>(const Dictionary&, const std::string&, const Range&) const;           \
+#define OP_KEY_REFERENCE_INSTANTIATE(T)                                                             \
+    template T KeyReference::get<T>(const Dictionary&, const std::string&) const;                   \
+    template T KeyReference::get<T>(const Dictionary&, const std::string&, const Range&) const;     \
+    template T KeyReference::require<T>(const Dictionary&, const std::string&, const Range&) const; \
     template T KeyReference::getOr<T>(const Dictionary&, const std::string&, const T&, const Range&) const;
 
 OP_KEY_REFERENCE_INSTANTIATE(double)

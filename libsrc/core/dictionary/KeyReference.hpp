@@ -35,7 +35,7 @@ struct KeyDescription {
     std::optional<Range> range{};        // the valid values of a number
     std::string units{};                 // SI units, "-" for a pure number, empty where none apply
     std::string meaning{};
-    std::string aliasOf{};        // a second name accepted for the key `aliasOf` (not in the annotated file)
+    std::string aliasOf{};  // a second name accepted for the key `aliasOf` (not in the annotated file)
     bool optional = false;  // absent by default (shown commented out in the annotated file): a sub-dictionary, or a
                             // key whose default is computed from other settings
     std::string alternativeTo{};  // given instead of that key, never with it (shown commented out)
@@ -45,9 +45,8 @@ struct KeyDescription {
 
 class KeyReference {
 public:
-    std::string name{};                 // what -doc NAME prints: "controlDict", "vortexSchemes/summation fastMultipole"
+    std::string name{};                 // what -doc NAME prints: "controlDict"
     std::string file{};                 // where the dictionary lives in a case: "system/controlDict"
-    std::string scope{};                // the sub-dictionary it describes ("summation"), empty for the whole file
     std::string summary{};              // one line
     std::vector<std::string> usedBy{};  // the applications that read it
     std::vector<KeyDescription> keys{};

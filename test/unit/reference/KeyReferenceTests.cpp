@@ -70,8 +70,7 @@ TEST_CASE("every described key is read by its reader, and the reader asks for no
         std::set<std::string> asked;
         for (bool withOptional : {false, true}) {  // the optional sub-dictionaries absent, then present
             INFO((withOptional ? "with" : "without") << " the optional sub-dictionaries");
-            const op::Dictionary file = op::Dictionary::fromString(r->annotated(withOptional), r->file);
-            const op::Dictionary& d = r->scope.empty() ? file : file.subDict(r->scope);
+            const op::Dictionary d = op::Dictionary::fromString(r->annotated(withOptional), r->file);
             REQUIRE_NOTHROW(r->reader(d));
             std::set<std::string> here;
             requested(d, "", here);
