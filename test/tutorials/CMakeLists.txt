@@ -45,6 +45,7 @@ endfunction()
 tutorial_variant(vortexPlate heavingPlate "KC sweep" KcSweep -kcSweep 10000)
 tutorial_variant(vortexPlate heavingPlate "hard case" HardCase -hardCase 0)
 tutorial_variant(vortexPlate heavingPlate "roll with shedding" Roll -roll 1000)
+tutorial_variant(vortexPlate heavingPlate "free heave on a spring" Free -free 1000)
 
 # The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long": ./Alltest
 # (ctest -LE long) leaves them out, ./Alltest -long runs them. irregularWaves needs 30 peak periods of an irregular

@@ -1,5 +1,6 @@
-// vortexPlate: 2D vortex method for a rigid plate in forced motion (the seed study's Cases 1, 2 and 3), in
-// unbounded fluid or in a tank under a linear or nonlinear free surface (system/vortexSchemes freeSurface).
+// vortexPlate: 2D vortex method for a rigid plate in forced motion (the seed study's Cases 1, 2 and 3), or free
+// on a heave spring (motion type free, FreeHeave.hpp), in unbounded fluid or in a tank under a linear or nonlinear
+// free surface (system/vortexSchemes freeSurface).
 //
 //   read the case: controlDict, constant/fluidProperties, constant/bodyProperties, system/vortexSchemes, and the
 //   start folder's state when the run continues from a written time folder (VortexRestart.hpp)

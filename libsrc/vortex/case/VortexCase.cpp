@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "vortex/diffusion/Diffusion.hpp"
 #include "vortex/diffusion/ParticleStrengthExchange.hpp"
+#include "vortex/motion/FreeHeave.hpp"
 
 namespace op::vortex {
 
@@ -87,7 +88,7 @@ const KeyReference& bodyPropertiesKeys() {
         return KeyReference::add({
             .name = "bodyProperties",
             .file = "constant/bodyProperties",
-            .summary = "The body and its forced motion",
+            .summary = "The body and its motion",
             .usedBy = {"vortexPlate"},
             .keys = std::move(keys),
             .reader =
@@ -163,6 +164,10 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
         schemes.failAt("pressureForce",
                        "bernoulliFunction is for unbounded fluid (freeSurface { type none; }); "
                        "under a free surface use none");
+    if (freeSurface && motion->responds())
+        body.subDict("motion").failAt(
+            "type", "free moves the body in unbounded fluid so far (system/vortexSchemes freeSurface { type none; }): "
+                    "under a free surface the added mass is the tank's, which the force's split does not take out yet");
     if (p.pressureForce && motion->rotates())
         schemes.failAt("pressureForce", "bernoulliFunction is for a body that does not turn; with roll use none");
     std::unique_ptr<BlobMerging> merging;
@@ -188,7 +193,9 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
       << ", diffusion: " << schemes.subDict("diffusion").get<std::string>("type")
       << ", summation: " << schemes.subDict("summation").get<std::string>("type") << "\n"
       << "rho " << p.rho << " kg/m^3, nu " << p.nu << " m^2/s, nascent core " << p.core << " m, release height "
-      << p.releaseHeight << " m, motion period " << motion->period() << " s\n";
+      << p.releaseHeight << " m";
+    if (!motion->responds()) s << ", motion period " << motion->period() << " s";
+    s << "\n";
     if (freeSurface) {
         const Tank& tank = freeSurface->tank();
         s << (freeSurface->nonlinear() ? "Nonlinear" : "Linear") << " free surface: tank " << tank.length << " m x "
@@ -236,6 +243,16 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
         schemes.subDict("freeSurface").failAt("bodyPosition", e.what());
     }
     c.flow->setMerging(std::move(merging));
+    if (const auto* free = dynamic_cast<const FreeHeave*>(&c.flow->motion())) {
+        const FreeHeaveProperties& f = free->properties();
+        std::ostringstream m;
+        m << "Free heave on a spring: mass " << f.mass << " kg/m, stiffness " << f.stiffness << " N/m^2, damping "
+          << f.damping << " N s/m^2, the panel method's added mass " << free->addedMass()
+          << " kg/m taken out of the force: natural period " << free->period() << " s without vorticity; rest at z = "
+          << f.equilibrium << " m, start " << f.initialDisplacement << " m from it at " << f.initialVelocity
+          << " m/s\n";
+        s << m.str();
+    }
     c.grid = std::move(grid);
     c.summary = s.str();
     return c;

@@ -101,6 +101,13 @@ std::string vortexFlowDictionary(const VortexFlow& flow, const std::string& time
        << ";   // the blobs' circulation behind the wall then\n";
     os << "diffusionSteps      " << s.diffusionSteps << ";   // particleStrengthExchange remeshes by this count\n";
     os << "surfaceSteps        " << s.surface.steps << ";   // the nonlinear free surface is smoothed by this count\n";
+    if (flow.motion().responds()) {
+        os << "// the free body's motion over the last step: constant acceleration from bodySegmentStart\n";
+        os << "bodySegmentStart    " << exact(s.bodySegment.start) << ";\n";
+        os << "bodyPosition        " << exact(s.bodySegment.position) << ";   // [m] at bodySegmentStart\n";
+        os << "bodyVelocity        " << exact(s.bodySegment.velocity) << ";   // [m/s]\n";
+        os << "bodyAcceleration    " << exact(s.bodySegment.acceleration) << ";   // [m/s^2]\n";
+    }
     return os.str();
 }
 
@@ -153,6 +160,16 @@ VortexFlowState readVortexRestart(const Time& time, const VortexFlow& flow) {
     // absent from folders written before the count was kept, all by models that need no count
     s.diffusionSteps = d.getOrDefault<long>("diffusionSteps", 0, atLeast(0));
     s.surface.steps = d.getOrDefault<long>("surfaceSteps", 0, atLeast(0));
+    if (flow.motion().responds()) {
+        if (!d.found("bodyPosition"))
+            fail(uniformFile, "has no bodyPosition: it was written by a run whose body moved by a prescribed law, "
+                              "and constant/bodyProperties now makes it free; restart that run with its own motion, "
+                              "or start the free body from time 0");
+        s.bodySegment.start = d.get<double>("bodySegmentStart");
+        s.bodySegment.position = d.get<Vec2>("bodyPosition");
+        s.bodySegment.velocity = d.get<Vec2>("bodyVelocity");
+        s.bodySegment.acceleration = d.get<Vec2>("bodyAcceleration");
+    }
     d.checkUnused();
 
     const auto elementsFile = folder / "vortexElements.vtp";

@@ -31,9 +31,14 @@ VortexFlow::VortexFlow(BodyContour contour, std::unique_ptr<BodyMotion> motion,
         rotationArea_ += 0.5 * r.dot(p.normal()) * p.length();
         polarMoment_ += 0.25 * r.squaredNorm() * r.dot(p.normal()) * p.length();
     }
+    motion_->setAddedMass(solver_.addedMass(parameters_.rho));  // a free body takes the reaction on its left side
 }
 
 void VortexFlow::setFreeSurface(std::unique_ptr<FreeSurface> freeSurface) {
+    if (freeSurface && motion_->responds())
+        throw InputError(
+            "a free body (motion type free) moves in unbounded fluid so far: under a free surface its added mass "
+            "is the tank's, which the force's split does not take out yet; use freeSurface { type none; }");
     if (freeSurface && freeSurface->bodyAtMeanPosition() && motion_->rotates())
         throw InputError(
             "freeSurface bodyPosition mean is the linear radiation problem of a translating body; a "
@@ -84,13 +89,24 @@ std::vector<Vec2> VortexFlow::panelVelocities(double t, const BodyContour& conto
 }
 
 VortexFlowState VortexFlow::state() const {
-    VortexFlowState s{time_,  blobs_,     surface_,          haveImpulse_,  impulse_,           impulseTime_,
-                      force_, forceTime_, sheetCirculation_, lastCreation_, diffusion_->steps()};
+    VortexFlowState s;
+    s.time = time_;
+    s.blobs = blobs_;
+    s.surface = surface_;
+    s.haveImpulse = haveImpulse_;
+    s.impulse = impulse_;
+    s.impulseTime = impulseTime_;
+    s.force = force_;
+    s.forceTime = forceTime_;
+    s.sheetCirculation = sheetCirculation_;
+    s.lastCreation = lastCreation_;
+    s.diffusionSteps = diffusion_->steps();
     s.angularImpulse = angularImpulse_;
     s.moment = moment_;
     s.pressureForceAtStart = bernoulliAtStart_;
     s.pressureForce = bernoulliForce_;
     s.pressureForceSamples = bernoulliSamples_;
+    s.bodySegment = motion_->segment();
     return s;
 }
 
@@ -119,6 +135,7 @@ void VortexFlow::restoreState(VortexFlowState state) {
     bernoulliAtStart_ = state.pressureForceAtStart;
     bernoulliForce_ = state.pressureForce;
     bernoulliSamples_ = state.pressureForceSamples;
+    if (motion_->responds()) motion_->restoreSegment(state.bodySegment);
     boundary_ = BoundaryState{};
 }
 
@@ -406,8 +423,10 @@ void VortexFlow::evaluateForceAtEnd() {
 void VortexFlow::step(double dt) {
     if (!(dt > 0.0)) throw FatalError("vortexPlate: time step must be positive");
     const double t = time_;
-    // 1. the bound sheet at t, and the force from the change of impulse over the last step
+    // 1. the bound sheet at t, and the force from the change of impulse over the last step, which moves a free
+    //    body over this one
     updateForce(t);
+    if (motion_->responds()) motion_->startStep(t, dt, force_);
     if (freeSurface_ && freeSurface_->bodyAtMeanPosition()) {
         stepWithFreeSurface(t, dt);
         return;

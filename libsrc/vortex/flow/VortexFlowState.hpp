@@ -4,11 +4,12 @@
 // the start of the last step (the force is the difference of impulses over a step). The last step's reported
 // values (force, sheet circulation, creation report) are recomputed by the next step but kept, so the state read
 // back equals the state written, and the diffusion model's step count (particleStrengthExchange remeshes every
-// remeshInterval of its steps). Not kept: the boundary solution, solved anew at every step, and the tank's
+// remeshInterval of its steps), and a free body's motion over the last step. Not kept: the boundary solution, solved anew at every step, and the tank's
 // factorised matrix, a cache rebuilt from the geometry.
 #include "vortex/blobs/VortexBlobs.hpp"
 #include "vortex/creation/VorticityCreation.hpp"
 #include "vortex/freeSurface/FreeSurface.hpp"
+#include "vortex/motion/BodyMotion.hpp"
 
 namespace op::vortex {
 
@@ -30,6 +31,7 @@ struct VortexFlowState {
     // how many values there have been (the mean needs two)
     Vec2 pressureForceAtStart = Vec2::Zero(), pressureForce = Vec2::Zero();
     int pressureForceSamples = 0;
+    MotionSegment bodySegment;  // a free body's motion over the last step (BodyMotion::responds)
 };
 
 }  // namespace op::vortex

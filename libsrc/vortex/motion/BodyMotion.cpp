@@ -1,6 +1,7 @@
 #include "vortex/motion/BodyMotion.hpp"
 
 #include "vortex/case/VortexKeys.hpp"
+#include "vortex/motion/FreeHeave.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -31,42 +32,93 @@ const bool registeredRoll = BodyMotionRegistry::add("roll", [](const Dictionary&
     const double rampPeriods = keys.get<double>(dict, "motion/rampPeriods");
     return std::make_unique<RollMotion>(Vec2(0.0, -h), degrees * pi / 180.0, T, rampPeriods * T);
 });
+const bool registeredFree = BodyMotionRegistry::add("free", [](const Dictionary& dict) -> std::unique_ptr<BodyMotion> {
+    const KeyReference& keys = bodyPropertiesKeys();
+    FreeHeaveProperties p;
+    p.equilibrium = -keys.get<double>(dict, "motion/submergence");
+    p.mass = keys.get<double>(dict, "motion/mass");
+    p.stiffness = keys.get<double>(dict, "motion/stiffness");
+    p.damping = keys.get<double>(dict, "motion/damping");
+    p.initialDisplacement = keys.get<double>(dict, "motion/initialDisplacement");
+    p.initialVelocity = keys.get<double>(dict, "motion/initialVelocity");
+    return std::make_unique<FreeHeave>(p, 0.0);
+});
 
 }  // namespace
 
 std::vector<KeyDescription> bodyMotionKeys() {
     return {
-        {.name = "motion", .type = "dictionary", .meaning = "the body's forced motion"},
+        {.name = "motion", .type = "dictionary", .meaning = "the body's motion: forced, or free on a spring"},
         {.name = "motion/type",
          .type = "word",
          .example = "heave",
-         .choices = {"heave", "sway", "roll"},
-         .meaning = "heave: vertical, sway: horizontal, a sinusoid about the mean position; roll: a sinusoidal angle"},
+         .choices = {"heave", "sway", "roll", "free"},
+         .meaning = "heave: vertical, sway: horizontal, a sinusoid about the mean position; roll: a sinusoidal angle; "
+                    "free: the body heaves on a spring under the fluid's force (unbounded fluid; sway and roll held)"},
         {.name = "motion/submergence",
          .type = "scalar",
          .fallback = "0",
          .range = atLeast(0),
          .units = "m",
-         .meaning = "the depth of the body's centre below the still-water line (z = 0)"},
+         .meaning = "the depth of the body's centre below the still-water line (z = 0); free: at rest, where the "
+                    "spring holds the body's weight less its buoyancy"},
         {.name = "motion/amplitude",
          .type = "scalar",
          .example = "0.159",
          .range = atLeast(0),
          .units = "m or deg",
          .meaning = "heave and sway: the displacement amplitude [m] (KC = 2 pi A / B); roll: the angle [deg], at "
-                    "most 90"},
+                    "most 90",
+         .onlyWith = "heave sway roll"},
         {.name = "motion/period",
          .type = "scalar",
          .example = "2",
          .range = greaterThan(0),
          .units = "s",
-         .meaning = "the motion's period T"},
+         .meaning = "the motion's period T",
+         .onlyWith = "heave sway roll"},
         {.name = "motion/rampPeriods",
          .type = "scalar",
          .fallback = "1",
          .range = atLeast(0),
          .units = "-",
-         .meaning = "the amplitude ramps up smoothly over this many periods"},
+         .meaning = "the amplitude ramps up smoothly over this many periods",
+         .onlyWith = "heave sway roll"},
+        {.name = "motion/mass",
+         .type = "scalar",
+         .example = "100",
+         .range = atLeast(0),
+         .units = "kg/m",
+         .meaning = "the body's mass per unit span M (the panel method's added mass is added to it: zero is a "
+                    "massless plate)",
+         .onlyWith = "free"},
+        {.name = "motion/stiffness",
+         .type = "scalar",
+         .example = "1000",
+         .range = greaterThan(0),
+         .units = "N/m^2",
+         .meaning = "the heave spring's stiffness per unit span k: the body swings at 2 pi sqrt((M + m_a) / k) "
+                    "without vorticity",
+         .onlyWith = "free"},
+        {.name = "motion/damping",
+         .type = "scalar",
+         .fallback = "0",
+         .range = atLeast(0),
+         .units = "N s/m^2",
+         .meaning = "a linear damper per unit span c beside the spring (0: the fluid alone damps the motion)",
+         .onlyWith = "free"},
+        {.name = "motion/initialDisplacement",
+         .type = "scalar",
+         .fallback = "0",
+         .units = "m",
+         .meaning = "the body's start above (positive) or below its rest position: a free-decay test",
+         .onlyWith = "free"},
+        {.name = "motion/initialVelocity",
+         .type = "scalar",
+         .fallback = "0",
+         .units = "m/s",
+         .meaning = "the body's upward velocity at the start",
+         .onlyWith = "free"},
     };
 }
 

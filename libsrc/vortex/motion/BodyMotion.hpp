@@ -3,13 +3,23 @@
 //   x_c(t) = x_0 + A sin(omega t) r(t) e,   r(t) = (1 - cos(pi t / T_ramp)) / 2 for t < T_ramp, else 1,
 // with e vertical (heave, x_0 = (0, -h)) or horizontal (sway); or `roll` (the body turns about its centre, fixed
 // at x_0), theta(t) = theta_A sin(omega t) r(t), counter-clockwise in the (x, z) plane, `amplitude` in degrees.
-// The smooth ramp avoids an impulsive start.
+// The smooth ramp avoids an impulsive start. Or `free` (FreeHeave.hpp): the body heaves on a spring under the
+// fluid's force.
 #include <memory>
+
+#include <Eigen/Core>
 
 #include "core/Vector.hpp"
 #include "core/selection/Registry.hpp"
 
 namespace op::vortex {
+
+// A stretch of motion at constant acceleration from `start`: how a free body moves over one step, and what a
+// restart needs to continue it.
+struct MotionSegment {
+    double start = 0.0;
+    Vec2 position = Vec2::Zero(), velocity = Vec2::Zero(), acceleration = Vec2::Zero();
+};
 
 class BodyMotion {
 public:
@@ -27,6 +37,14 @@ public:
     virtual double angle(double) const { return 0.0; }
     virtual double angularVelocity(double) const { return 0.0; }
     virtual double angularAcceleration(double) const { return 0.0; }
+
+    // A body that moves under the fluid's force instead of a prescribed law (FreeHeave.hpp): the flow gives it
+    // the panel method's added mass once, and at the start of each step the fluid's force over the last step.
+    virtual bool responds() const { return false; }
+    virtual void setAddedMass(const Eigen::Matrix2d&) {}
+    virtual void startStep(double /*t*/, double /*dt*/, const Vec2& /*fluidForce*/) {}
+    virtual MotionSegment segment() const { return {}; }  // the last step's, for a restart
+    virtual void restoreSegment(const MotionSegment&) {}
 };
 
 using BodyMotionRegistry = Registry<BodyMotion, const Dictionary&>;

@@ -275,3 +275,10 @@ TEST_CASE("a restart of a plate rolling with shedding continues bit for bit", "[
     checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading, false,
                                    "motion { type roll; submergence 1; amplitude 20; period 2; rampPeriods 1; }");
 }
+
+TEST_CASE("a restart of a free plate on a heave spring continues bit for bit", "[vortex][restart][free]") {
+    // uniform/vortexFlow keeps the body's last step (its start, position, velocity and acceleration)
+    checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading, false,
+                                   "motion { type free; submergence 1; mass 400; stiffness 8000; "
+                                   "initialDisplacement 0.2; }");
+}
