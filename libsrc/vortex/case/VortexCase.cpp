@@ -164,10 +164,6 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
         schemes.failAt("pressureForce",
                        "bernoulliFunction is for unbounded fluid (freeSurface { type none; }); "
                        "under a free surface use none");
-    if (freeSurface && motion->responds())
-        body.subDict("motion").failAt(
-            "type", "free moves the body in unbounded fluid so far (system/vortexSchemes freeSurface { type none; }): "
-                    "under a free surface the added mass is the tank's, which the force's split does not take out yet");
     if (p.pressureForce && motion->rotates())
         schemes.failAt("pressureForce", "bernoulliFunction is for a body that does not turn; with roll use none");
     std::unique_ptr<BlobMerging> merging;
@@ -234,7 +230,10 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
       << "\n";
     s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
-    if (freeSurface) checkBodyStaysInTank(contour, *motion, *freeSurface, creation->releases(), body.subDict("motion"));
+    // a free body's excursion bound needs its added mass, which the flow gives it: the check follows the flow's set-up
+    if (freeSurface && !motion->responds())
+        checkBodyStaysInTank(contour, *motion, *freeSurface, creation->releases(), body.subDict("motion"));
+    const bool releases = creation->releases();
     c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
                                           std::move(creation), std::move(diffusion), p, startTime);
     try {
@@ -243,12 +242,16 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
         schemes.subDict("freeSurface").failAt("bodyPosition", e.what());
     }
     c.flow->setMerging(std::move(merging));
+    if (c.flow->freeSurface() && c.flow->motion().responds())
+        checkBodyStaysInTank(c.flow->potential().contour(), c.flow->motion(), *c.flow->freeSurface(), releases,
+                             body.subDict("motion"));
     if (const auto* free = dynamic_cast<const FreeHeave*>(&c.flow->motion())) {
         const FreeHeaveProperties& f = free->properties();
         std::ostringstream m;
         m << "Free heave on a spring: mass " << f.mass << " kg/m, stiffness " << f.stiffness << " N/m^2, damping "
-          << f.damping << " N s/m^2, the panel method's added mass " << free->addedMass()
-          << " kg/m taken out of the force: natural period " << free->period() << " s without vorticity; rest at z = "
+          << f.damping << " N s/m^2; added mass taken out of the force " << free->addedMass() << " kg/m ("
+          << (c.flow->freeSurface() ? "the tank's, the surface held at Phi = 0" : "the panel method's")
+          << "): natural period " << free->period() << " s without vorticity; rest at z = "
           << f.equilibrium << " m, start " << f.initialDisplacement << " m from it at " << f.initialVelocity
           << " m/s\n";
         s << m.str();

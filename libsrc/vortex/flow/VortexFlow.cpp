@@ -35,10 +35,6 @@ VortexFlow::VortexFlow(BodyContour contour, std::unique_ptr<BodyMotion> motion,
 }
 
 void VortexFlow::setFreeSurface(std::unique_ptr<FreeSurface> freeSurface) {
-    if (freeSurface && motion_->responds())
-        throw InputError(
-            "a free body (motion type free) moves in unbounded fluid so far: under a free surface its added mass "
-            "is the tank's, which the force's split does not take out yet; use freeSurface { type none; }");
     if (freeSurface && freeSurface->bodyAtMeanPosition() && motion_->rotates())
         throw InputError(
             "freeSurface bodyPosition mean is the linear radiation problem of a translating body; a "
@@ -50,6 +46,9 @@ void VortexFlow::setFreeSurface(std::unique_ptr<FreeSurface> freeSurface) {
     freeSurface_ = std::move(freeSurface);
     surface_ = freeSurface_ ? freeSurface_->still() : SurfaceState{};
     tank_.reset();
+    // a free body takes the tank's added mass out of its force: the body's at its mean position with the surface
+    // held at Phi = 0 (the infinite-frequency limit, the part of the force that follows the acceleration at once)
+    if (freeSurface_ && motion_->responds()) motion_->setAddedMass(tankAddedMass());
 }
 
 BodyContour rotated(const BodyContour& contour, double angle) {
@@ -295,6 +294,23 @@ void VortexFlow::velocities(const std::vector<Vec2>& points, double t, const Bou
     for (std::size_t k = 0; k < points.size(); ++k) local[k] = R.inverse() * (points[k] - xb);
     solver_.addVelocities(local, Vec2::Zero(), b.q, b.phi, ub);
     for (std::size_t k = 0; k < points.size(); ++k) u[k] += R * ub[k];
+}
+
+Eigen::Matrix2d VortexFlow::tankAddedMass() const {
+    const MixedPotentialSolver& solver = *tankSolver(motion_->meanPosition(), 0.0, freeSurface_->still());
+    const int nb = solver_.size();
+    Eigen::Matrix2d m;
+    for (int dir = 0; dir < 2; ++dir) {
+        Eigen::VectorXd known = Eigen::VectorXd::Zero(solver.size()), psi, dpsidn;
+        for (int j = 0; j < nb; ++j) known[j] = solver.panels()[j].normal()[dir];
+        solver.solve(known, psi, dpsidn);
+        for (int i = 0; i < 2; ++i) {
+            double integral = 0.0;
+            for (int j = 0; j < nb; ++j) integral += psi[j] * solver.panels()[j].length() * solver.panels()[j].normal()[i];
+            m(i, dir) = -parameters_.rho * integral;
+        }
+    }
+    return m;
 }
 
 Vec2 VortexFlow::pressureForce(double t) const {

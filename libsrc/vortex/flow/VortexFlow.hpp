@@ -139,6 +139,9 @@ public:
     BoundaryState solveBoundary(double t, const VortexBlobs& blobs, const SurfaceState& surface) const;
     // The linear pressure force rho int (dphi/dt) n ds at time t (mean-position body under a free surface).
     Vec2 pressureForce(double t) const;
+    // Under a free surface: the tank's added mass for the body at its mean position with Phi = 0 on the surface
+    // (the infinite-frequency limit: the force's part that follows the body's acceleration at once).
+    Eigen::Matrix2d tankAddedMass() const;
     // With parameters().pressureForce, in unbounded fluid, for a body that does not turn: the force by pressure
     // integration with the vorticity (BernoulliPressure.hpp), at forceTime() (the mean of its values at the two
     // ends of the last step), beside the impulse force; hasBernoulliForce() says whether there is one.

@@ -54,7 +54,7 @@ std::vector<KeyDescription> bodyMotionKeys() {
          .example = "heave",
          .choices = {"heave", "sway", "roll", "free"},
          .meaning = "heave: vertical, sway: horizontal, a sinusoid about the mean position; roll: a sinusoidal angle; "
-                    "free: the body heaves on a spring under the fluid's force (unbounded fluid; sway and roll held)"},
+                    "free: the body heaves on a spring under the fluid's force (sway and roll held)"},
         {.name = "motion/submergence",
          .type = "scalar",
          .fallback = "0",

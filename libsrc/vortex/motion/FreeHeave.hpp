@@ -10,6 +10,9 @@
 // force with the acceleration the body had over that step, F' = F_z + m_a z''_last, and put on the left:
 //   (M + m_a) z'' = F' - k (z - z_eq) - c z'.
 // Without vorticity F' vanishes to the impulse's differencing error, and the body swings at 2 pi sqrt((M + m_a)/k).
+// Under a free surface m_a is the tank's with the surface held at Phi = 0 (VortexFlow::tankAddedMass, the
+// infinite-frequency limit: the part of the force that follows the acceleration at once); the waves' part of the
+// force, which depends on the motion's history, stays in F'.
 // Each step the body moves at one constant acceleration, taken from the spring and damper at the step's middle
 // (implicit, so a stiff spring is no limit: for F' = 0 the step map keeps the energy exactly and errs in phase
 // by (omega dt)^2 / 24) and from F' of the last step (first order in dt: a force from shedding acts one step late).

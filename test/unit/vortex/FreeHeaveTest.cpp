@@ -123,12 +123,36 @@ TEST_CASE("a free body's flow restored from another's state continues it exactly
     CHECK(std::abs(straight->bodyPosition().y() + 1.0 - 0.1) > 1e-3);
 }
 
-TEST_CASE("a free body is refused under a free surface, and its keys are checked", "[vortex][motion][free]") {
+TEST_CASE("a free body under a free surface takes the tank's added mass and loses its energy to the waves it makes",
+          "[vortex][motion][free][surface]") {
     auto flow = freePlate("none", 0.5, 0.0, 0.05);
-    CHECK_THROWS_WITH(flow->setFreeSurface(selectFreeSurface(op::Dictionary::fromString(
-                          "type linear; g 9.81; length 16; depth 3; spacing 0.2; stretchStart 2; growth 1.1; "
-                          "farSpacing 0.4; wallSpacing 1; dampingLength 4; dampingStrength 3;"))),
-                      Catch::Contains("unbounded fluid"));
+    const double unbounded = dynamic_cast<const FreeHeave&>(flow->motion()).addedMass();
+    flow->setFreeSurface(selectFreeSurface(op::Dictionary::fromString(
+        "type linear; g 9.81; length 16; depth 3; spacing 0.2; stretchStart 2; growth 1.1; farSpacing 0.4; "
+        "wallSpacing 1; dampingLength 4; dampingStrength 3; bodyPosition mean;")));
+    const auto& body = dynamic_cast<const FreeHeave&>(flow->motion());
+    // the surface at Phi = 0 is a mirror of opposite sign: less water moves with the plate 1 m (2a) under it
+    INFO("added mass unbounded " << unbounded << ", in the tank " << body.addedMass());
+    CHECK(body.addedMass() < unbounded);
+    CHECK(body.addedMass() > 0.8 * unbounded);
+    const double k = body.properties().stiffness, M = body.properties().mass, dt = 0.02;
+    std::vector<double> t, z;
+    for (int s = 0; s < 300; ++s) {
+        flow->step(dt);
+        t.push_back(flow->time());
+        z.push_back(flow->bodyPosition().y() + 1.0);
+    }
+    std::vector<double> peaks;
+    for (std::size_t i = 1; i + 1 < z.size(); ++i)
+        if (z[i] > 0.0 && z[i] > z[i - 1] && z[i] >= z[i + 1]) peaks.push_back(z[i]);
+    REQUIRE(peaks.size() >= 2);
+    INFO("tops " << peaks[0] << ", " << peaks[1] << " (M " << M << ", k " << k << ")");
+    CHECK(peaks[0] < 0.05);         // radiated waves take energy: each top lower than the last
+    CHECK(peaks[1] < peaks[0]);
+    CHECK(peaks[1] > 0.5 * peaks[0]);  // but a plate 2a deep radiates weakly at K a = 0.5
+}
+
+TEST_CASE("a free body's keys are checked", "[vortex][motion][free]") {
     const auto noSpring =
         op::Dictionary::fromString("type free;\nsubmergence 1;\nmass 10;\nstiffness 0;\n", "constant/bodyProperties");
     CHECK_THROWS_WITH(selectBodyMotion(noSpring),
