@@ -129,9 +129,71 @@ const KeyReference& vortexFluidPropertiesKeys() {
 
 namespace {
 
-const bool described = (bodyPropertiesKeys(), vortexFluidPropertiesKeys(), true);
+const bool described = (bodyPropertiesKeys(), vortexFluidPropertiesKeys(), vortexSchemesKeys(), true);
 
 }  // namespace
+
+const KeyReference& vortexSchemesKeys() {
+    static const KeyReference& reference = [] {
+        std::vector<KeyDescription> keys;
+        for (auto* part : {&summationKeys, &vorticityCreationKeys, &diffusionKeys})
+            for (KeyDescription& k : (*part)()) keys.push_back(std::move(k));
+        keys.push_back({.name = "nascentCore",
+                        .type = "scalar",
+                        .example = "0.04",
+                        .range = greaterThan(0),
+                        .units = "m",
+                        .meaning = "the released blobs' core sigma_0, about the mean face panel length"});
+        keys.push_back({.name = "releaseHeight",
+                        .type = "scalar",
+                        .example = "0.02",
+                        .units = "m",
+                        .meaning = "sheet blobs are released this far above their panel (default: nascentCore; > 0)",
+                        .optional = true});
+        keys.push_back({.name = "interiorVorticity",
+                        .type = "word",
+                        .fallback = "exclude",
+                        .choices = {"exclude", "include"},
+                        .meaning = "the impulse without (exclude) or with (include, builds before 2026-12-17) the "
+                                   "part of the blobs' vorticity that lies behind the wall, inside the body"});
+        keys.push_back({.name = "pressureForce",
+                        .type = "word",
+                        .fallback = "none",
+                        .choices = {"none", "bernoulliFunction"},
+                        .meaning = "bernoulliFunction: also the force by pressure integration with the vorticity "
+                                   "(force.dat's FzPressure; unbounded fluid, a body that does not turn)"});
+        for (auto* part : {&freeSurfaceKeys, &mergingKeys, &vorticityGridKeys})
+            for (KeyDescription& k : (*part)()) keys.push_back(std::move(k));
+        return KeyReference::add({
+            .name = "vortexSchemes",
+            .file = "system/vortexSchemes",
+            .summary = "The vortex method's numerics: summation, vorticity creation, diffusion, free surface, output",
+            .usedBy = {"vortexPlate"},
+            .keys = std::move(keys),
+            .reader = [](const Dictionary& d) { (void)readVortexSchemes(d); },
+        });
+    }();
+    return reference;
+}
+
+VortexSchemes readVortexSchemes(const Dictionary& schemes) {
+    const KeyReference& keys = vortexSchemesKeys();
+    VortexSchemes s;
+    s.summation = selectVelocitySummation(keys.subDict(schemes, "summation"));
+    s.creation = selectVorticityCreation(keys.subDict(schemes, "vorticityCreation"));
+    s.diffusion = selectDiffusion(keys.subDict(schemes, "diffusion"));
+    s.core = keys.get<double>(schemes, "nascentCore");
+    s.releaseHeight = keys.getOr<double>(schemes, "releaseHeight", s.core, greaterThan(0.0));
+    s.freeSurface = selectFreeSurface(keys.subDict(schemes, "freeSurface"));
+    // the impulse without (exclude) or with (include, the earlier builds) the blobs' vorticity inside the body
+    s.excludeInteriorVorticity = keys.choice(schemes, "interiorVorticity") == "exclude";
+    // the force by pressure integration beside the impulse force (BernoulliPressure.hpp): a diagnostic that costs
+    // one more back-substitution and a panels x elements sum per step
+    s.pressureForce = keys.choice(schemes, "pressureForce") == "bernoulliFunction";
+    if (const Dictionary* m = keys.subDictPtr(schemes, "merging")) s.merging = std::make_unique<BlobMerging>(*m);
+    if (const Dictionary* g = keys.subDictPtr(schemes, "vorticityGrid")) s.grid = VorticityGrid::fromDictionary(*g);
+    return s;
+}
 
 VortexFlowParameters readVortexFluid(const Dictionary& fluid) {
     VortexFlowParameters p;
@@ -149,34 +211,28 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
 
     auto shape = selectBodyShape(body.subDict("body"));
     auto motion = selectBodyMotion(body.subDict("motion"));
-    auto summation = selectVelocitySummation(schemes.subDict("summation"));
-    auto creation = selectVorticityCreation(schemes.subDict("vorticityCreation"));
-    auto diffusion = selectDiffusion(schemes.subDict("diffusion"));
-    p.core = schemes.get<double>("nascentCore", greaterThan(0.0));
-    p.releaseHeight = schemes.getOrDefault<double>("releaseHeight", p.core, greaterThan(0.0));
-    auto freeSurface = selectFreeSurface(schemes.subDict("freeSurface"));
-    // the impulse without (exclude) or with (include, the earlier builds) the blobs' vorticity inside the body
-    p.excludeInteriorVorticity = schemes.getChoice("interiorVorticity", {"exclude", "include"}, "exclude") == "exclude";
-    // the force by pressure integration beside the impulse force (BernoulliPressure.hpp): a diagnostic that costs
-    // one more back-substitution and a panels x elements sum per step
-    p.pressureForce = schemes.getChoice("pressureForce", {"none", "bernoulliFunction"}, "none") == "bernoulliFunction";
+    VortexSchemes chosen = readVortexSchemes(schemes);
+    auto summation = std::move(chosen.summation);
+    auto creation = std::move(chosen.creation);
+    auto diffusion = std::move(chosen.diffusion);
+    p.core = chosen.core;
+    p.releaseHeight = chosen.releaseHeight;
+    auto freeSurface = std::move(chosen.freeSurface);
+    p.excludeInteriorVorticity = chosen.excludeInteriorVorticity;
+    p.pressureForce = chosen.pressureForce;
     if (p.pressureForce && freeSurface)
         schemes.failAt("pressureForce",
                        "bernoulliFunction is for unbounded fluid (freeSurface { type none; }); "
                        "under a free surface use none");
     if (p.pressureForce && motion->rotates())
         schemes.failAt("pressureForce", "bernoulliFunction is for a body that does not turn; with roll use none");
-    std::unique_ptr<BlobMerging> merging;
-    if (const Dictionary* m = schemes.subDictPtr("merging")) {
-        // merged blobs leave the remeshing lattice and grow their cores: the two do not mix
-        if (schemes.subDict("diffusion").get<std::string>("type") == "particleStrengthExchange")
-            schemes.failAt("merging",
-                           "merging does not mix with particleStrengthExchange diffusion (it moves blobs off "
-                           "the remeshing lattice and grows their cores); remove merging or use coreSpreading");
-        merging = std::make_unique<BlobMerging>(*m);
-    }
-    std::optional<VorticityGrid> grid;
-    if (const Dictionary* g = schemes.subDictPtr("vorticityGrid")) grid = VorticityGrid::fromDictionary(*g);
+    // merged blobs leave the remeshing lattice and grow their cores: the two do not mix
+    if (chosen.merging && dynamic_cast<const ParticleStrengthExchange*>(diffusion.get()))
+        schemes.failAt("merging",
+                       "merging does not mix with particleStrengthExchange diffusion (it moves blobs off "
+                       "the remeshing lattice and grows their cores); remove merging or use coreSpreading");
+    std::unique_ptr<BlobMerging> merging = std::move(chosen.merging);
+    std::optional<VorticityGrid> grid = std::move(chosen.grid);
 
     fluid.checkUnused();
     body.checkUnused();

@@ -1,5 +1,7 @@
 #include "vortex/case/VorticityGrid.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -20,9 +22,34 @@ VorticityGrid::VorticityGrid(const Vec2& min, const Vec2& max, int nx, int nz)
     if (!(max.x() > min.x() && max.y() > min.y())) throw InputError("the vorticity grid needs max > min");
 }
 
+std::vector<KeyDescription> vorticityGridKeys() {
+    return {
+        {.name = "vorticityGrid",
+         .type = "dictionary",
+         .meaning = "output: the vorticity and velocity on a grid, <time>/vorticityGrid.vti",
+         .optional = true},
+        {.name = "vorticityGrid/min",
+         .type = "vector",
+         .example = "(-1.01 -1.76)",
+         .units = "m",
+         .meaning = "the grid's lower corner (x z)"},
+        {.name = "vorticityGrid/max",
+         .type = "vector",
+         .example = "(1.01 -0.24)",
+         .units = "m",
+         .meaning = "the grid's upper corner (x z), above min in both"},
+        {.name = "vorticityGrid/cells",
+         .type = "list",
+         .example = "(101 76)",
+         .units = "-",
+         .meaning = "the cell counts (nx nz), each >= 1"},
+    };
+}
+
 VorticityGrid VorticityGrid::fromDictionary(const Dictionary& dict) {
-    const Vec2 min = dict.get<Vec2>("min"), max = dict.get<Vec2>("max");
-    const std::vector<int> cells = dict.get<std::vector<int>>("cells");
+    const KeyReference& keys = vortexSchemesKeys();
+    const Vec2 min = keys.get<Vec2>(dict, "vorticityGrid/min"), max = keys.get<Vec2>(dict, "vorticityGrid/max");
+    const std::vector<int> cells = keys.get<std::vector<int>>(dict, "vorticityGrid/cells");
     if (!(max.x() > min.x() && max.y() > min.y())) dict.failAt("max", "must exceed min in x and in z");
     if (cells.size() != 2 || cells[0] < 1 || cells[1] < 1)
         dict.failAt("cells", "must be two cell counts (nx nz), each >= 1");

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vortex/case/VortexKeys.hpp"
+
 namespace op::vortex {
 
 static const bool registeredNone = VorticityCreationRegistry::add<NoVorticityCreation>("none");
@@ -14,18 +16,37 @@ std::unique_ptr<VorticityCreation> selectVorticityCreation(const Dictionary& dic
     return VorticityCreationRegistry::select(dict, "type", dict);
 }
 
-namespace {
-CornerModel readCornerModel(const Dictionary& dict) {
-    return dict.getChoice("cornerModel", {"shearLayerFlux", "sheetAtCorner"}, "sheetAtCorner") == "sheetAtCorner"
-               ? CornerModel::sheetAtCorner
-               : CornerModel::shearLayerFlux;
+std::vector<KeyDescription> vorticityCreationKeys() {
+    return {
+        {.name = "vorticityCreation", .type = "dictionary", .meaning = "how the body's bound sheet becomes blobs"},
+        {.name = "vorticityCreation/type",
+         .type = "word",
+         .example = "faceSheetAndCorners",
+         .choices = {"none", "faceSheet", "faceSheetAndCorners"},
+         .meaning = "the seed's Case 1 (no vorticity), Case 2 (the flat faces' sheet released each step), Case 3 "
+                    "(faces and shedding at the corners)"},
+        {.name = "vorticityCreation/cornerModel",
+         .type = "word",
+         .fallback = "sheetAtCorner",
+         .choices = {"shearLayerFlux", "sheetAtCorner"},
+         .meaning = "sheetAtCorner: the sheet of the face panel running into the edge released at the edge (the "
+                    "edge flux counted once); shearLayerFlux: the classical dGamma/dt = u_s |u_s| / 2 added on top of those panels' sheet (the edge flux counted twice)",
+         .onlyWith = "faceSheetAndCorners"},
+        {.name = "vorticityCreation/cornerOffset",
+         .type = "scalar",
+         .fallback = "1",
+         .range = greaterThan(0),
+         .units = "-",
+         .meaning = "the nascent corner blob's distance from the edge, in nascent cores",
+         .onlyWith = "faceSheetAndCorners"},
+    };
 }
-}  // namespace
 
 FaceVortexSheet::FaceVortexSheet(const Dictionary& dict, bool shedAtCorners)
     : FaceVortexSheet(shedAtCorners,
-                      shedAtCorners ? dict.getOrDefault<double>("cornerOffset", 1.0, greaterThan(0.0)) : 1.0,
-                      shedAtCorners ? readCornerModel(dict) : CornerModel::sheetAtCorner) {}
+                      shedAtCorners ? vortexSchemesKeys().get<double>(dict, "vorticityCreation/cornerOffset") : 1.0,
+                      shedAtCorners ? vortexSchemesKeys().choiceIndex<CornerModel>(dict, "vorticityCreation/cornerModel")
+                                    : CornerModel::sheetAtCorner) {}
 
 FaceVortexSheet::FaceVortexSheet(bool shedAtCorners, double cornerOffset, CornerModel cornerModel)
     : shedAtCorners_(shedAtCorners), cornerOffset_(cornerOffset), cornerModel_(cornerModel) {}

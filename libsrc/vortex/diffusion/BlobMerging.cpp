@@ -7,11 +7,34 @@
 #include <utility>
 #include <vector>
 
+#include "vortex/case/VortexKeys.hpp"
+
 namespace op::vortex {
 
+std::vector<KeyDescription> mergingKeys() {
+    return {
+        {.name = "merging",
+         .type = "dictionary",
+         .meaning = "merge blobs of one sign far from the body (not with particleStrengthExchange)",
+         .optional = true},
+        {.name = "merging/separation",
+         .type = "scalar",
+         .fallback = "0.5",
+         .range = Range{0.0, 2.0, false, true},
+         .units = "-",
+         .meaning = "blobs closer than this times their mean core merge"},
+        {.name = "merging/bodyDistance",
+         .type = "scalar",
+         .example = "1.5",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "only blobs farther than this from the body's centre merge"},
+    };
+}
+
 BlobMerging::BlobMerging(const Dictionary& dict)
-    : BlobMerging(dict.getOrDefault<double>("separation", 0.5, Range{0.0, 2.0, false, true}),
-                  dict.get<double>("bodyDistance", greaterThan(0.0))) {}
+    : BlobMerging(vortexSchemesKeys().get<double>(dict, "merging/separation"),
+                  vortexSchemesKeys().get<double>(dict, "merging/bodyDistance")) {}
 
 BlobMerging::BlobMerging(double separation, double bodyDistance)
     : separation_(separation), bodyDistance_(bodyDistance) {}

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "vortex/case/VortexKeys.hpp"
+
 namespace op::vortex {
 
 static const bool registeredSpreading = DiffusionRegistry::add<CoreSpreading>("coreSpreading");
@@ -12,8 +14,29 @@ std::unique_ptr<Diffusion> selectDiffusion(const Dictionary& dict) {
     return DiffusionRegistry::select(dict, "type", dict);
 }
 
+std::vector<KeyDescription> diffusionKeys() {
+    std::vector<KeyDescription> keys{
+        {.name = "diffusion", .type = "dictionary", .meaning = "how the blobs' vorticity diffuses at nu"},
+        {.name = "diffusion/type",
+         .type = "word",
+         .example = "coreSpreading",
+         .choices = {"none", "coreSpreading", "particleStrengthExchange"},
+         .meaning = "none: inviscid; coreSpreading: each core grows as sigma^2 + 4 nu dt; particleStrengthExchange: "
+                    "the blobs exchange circulation on a lattice that they are remeshed onto"},
+        {.name = "diffusion/maxCore",
+         .type = "scalar",
+         .fallback = "0",
+         .range = atLeast(0),
+         .units = "m",
+         .meaning = "a blob whose core grows past this splits into a centre blob and a ring (Rossi 1996; 0: never)",
+         .onlyWith = "coreSpreading"},
+    };
+    for (KeyDescription& k : exchangeKeys()) keys.push_back(std::move(k));
+    return keys;
+}
+
 CoreSpreading::CoreSpreading(const Dictionary& dict)
-    : CoreSpreading(dict.getOrDefault<double>("maxCore", 0.0, atLeast(0.0))) {}
+    : CoreSpreading(vortexSchemesKeys().get<double>(dict, "diffusion/maxCore")) {}
 
 CoreSpreading::CoreSpreading(double maxCore) : maxCore_(maxCore) {}
 

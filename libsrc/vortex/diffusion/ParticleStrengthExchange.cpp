@@ -1,5 +1,7 @@
 #include "vortex/diffusion/ParticleStrengthExchange.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -14,15 +16,50 @@ namespace op::vortex {
 
 static const bool registered = DiffusionRegistry::add<ParticleStrengthExchange>("particleStrengthExchange");
 
+std::vector<KeyDescription> exchangeKeys() {
+    const ExchangeSettings defaults;
+    return {
+        {.name = "diffusion/remeshSpacing",
+         .type = "scalar",
+         .example = "0.02",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the lattice spacing h: each blob's area h^2 in the exchange, and where remeshing puts them",
+         .onlyWith = "particleStrengthExchange"},
+        {.name = "diffusion/remeshInterval",
+         .type = "integer",
+         .fallback = std::to_string(defaults.remeshInterval),
+         .range = atLeast(0),
+         .units = "-",
+         .meaning = "steps between remeshes onto the lattice (0: never)",
+         .onlyWith = "particleStrengthExchange"},
+        {.name = "diffusion/coreRatio",
+         .type = "scalar",
+         .fallback = "1.2",
+         .range = between(0.5, 4.0),
+         .units = "-",
+         .meaning = "sigma / h of the remeshed blobs (below 0.5 the Gaussians no longer overlap and the quadrature "
+                    "fails)",
+         .onlyWith = "particleStrengthExchange"},
+        {.name = "diffusion/dropThreshold",
+         .type = "scalar",
+         .fallback = "1e-6",
+         .range = between(0.0, 0.1),
+         .units = "-",
+         .meaning = "lattice points with |Gamma| below this times the largest are dropped at a remesh",
+         .onlyWith = "particleStrengthExchange"},
+    };
+}
+
 namespace {
 
 ExchangeSettings readSettings(const Dictionary& dict) {
+    const KeyReference& keys = vortexSchemesKeys();
     ExchangeSettings s;
-    s.spacing = dict.get<double>("remeshSpacing", greaterThan(0.0));
-    s.remeshInterval = dict.getOrDefault<int>("remeshInterval", s.remeshInterval, atLeast(0));
-    // below sigma/h = 0.5 the Gaussians no longer overlap and the quadrature fails
-    s.coreRatio = dict.getOrDefault<double>("coreRatio", s.coreRatio, between(0.5, 4.0));
-    s.dropThreshold = dict.getOrDefault<double>("dropThreshold", s.dropThreshold, between(0.0, 0.1));
+    s.spacing = keys.get<double>(dict, "diffusion/remeshSpacing");
+    s.remeshInterval = keys.get<int>(dict, "diffusion/remeshInterval");
+    s.coreRatio = keys.get<double>(dict, "diffusion/coreRatio");
+    s.dropThreshold = keys.get<double>(dict, "diffusion/dropThreshold");
     return s;
 }
 

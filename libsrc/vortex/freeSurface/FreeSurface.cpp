@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "vortex/case/VortexKeys.hpp"
+
 namespace op::vortex {
 
 namespace {
@@ -15,14 +17,15 @@ int mirrored(int i, int n) {
 }
 
 TankGeometry readGeometry(const Dictionary& d) {
+    const KeyReference& keys = vortexSchemesKeys();
     TankGeometry g;
-    g.length = d.get<double>("length", greaterThan(0.0));
-    g.depth = d.get<double>("depth", greaterThan(0.0));
-    g.spacing = d.get<double>("spacing", greaterThan(0.0));
-    g.farSpacing = d.getOrDefault<double>("farSpacing", g.spacing, atLeast(g.spacing));
-    g.stretchStart = d.getOrDefault<double>("stretchStart", 0.0, atLeast(0.0));
-    g.growth = d.getOrDefault<double>("growth", 1.0, atLeast(1.0));
-    g.wallSpacing = d.getOrDefault<double>("wallSpacing", g.farSpacing, greaterThan(0.0));
+    g.length = keys.get<double>(d, "freeSurface/length");
+    g.depth = keys.get<double>(d, "freeSurface/depth");
+    g.spacing = keys.get<double>(d, "freeSurface/spacing");
+    g.farSpacing = keys.getOr<double>(d, "freeSurface/farSpacing", g.spacing, atLeast(g.spacing));
+    g.stretchStart = keys.get<double>(d, "freeSurface/stretchStart");
+    g.growth = keys.get<double>(d, "freeSurface/growth");
+    g.wallSpacing = keys.getOr<double>(d, "freeSurface/wallSpacing", g.farSpacing, greaterThan(0.0));
     if (g.spacing > 0.25 * g.length) d.failAt("spacing", "must be at most a quarter of the tank length");
     // The fewest panels the tank can have (every surface panel at most farSpacing, the walls and bottom at
     // wallSpacing): refused above what a dense panel system holds, before the panels are laid (which would not end).
@@ -54,21 +57,142 @@ std::unique_ptr<FreeSurface> selectFreeSurface(const Dictionary& dict) {
     return FreeSurfaceRegistry::select(dict, "type", dict);
 }
 
+std::vector<KeyDescription> freeSurfaceKeys() {
+    const std::string tank = "linear nonlinear";
+    return {
+        {.name = "freeSurface", .type = "dictionary", .meaning = "unbounded fluid, or a tank under a free surface"},
+        {.name = "freeSurface/type",
+         .type = "word",
+         .example = "linear",
+         .choices = {"none", "linear", "nonlinear"},
+         .meaning = "none: unbounded fluid (the other keys are left unread, so a case switches by this word); "
+                    "linear: the linearised conditions on z = 0; nonlinear: the kinematic and Bernoulli conditions "
+                    "where the surface is"},
+        {.name = "freeSurface/g",
+         .type = "scalar",
+         .fallback = "9.81",
+         .range = greaterThan(0),
+         .units = "m/s^2",
+         .meaning = "gravity",
+         .onlyWith = tank},
+        {.name = "freeSurface/length",
+         .type = "scalar",
+         .example = "44",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the tank's length, centred on x = 0",
+         .onlyWith = tank},
+        {.name = "freeSurface/depth",
+         .type = "scalar",
+         .example = "5",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the still water's depth below z = 0",
+         .onlyWith = tank},
+        {.name = "freeSurface/spacing",
+         .type = "scalar",
+         .example = "0.1",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the surface panels' length over the body, up to |x| = stretchStart (at most a quarter of "
+                    "length)",
+         .onlyWith = tank},
+        {.name = "freeSurface/stretchStart",
+         .type = "scalar",
+         .fallback = "0",
+         .range = atLeast(0),
+         .units = "m",
+         .meaning = "beyond |x| = stretchStart the surface panels grow by `growth` a panel up to farSpacing",
+         .onlyWith = tank},
+        {.name = "freeSurface/growth",
+         .type = "scalar",
+         .fallback = "1",
+         .range = atLeast(1),
+         .units = "-",
+         .meaning = "the ratio of one surface panel's length to the last beyond stretchStart",
+         .onlyWith = tank},
+        {.name = "freeSurface/farSpacing",
+         .type = "scalar",
+         .example = "0.2",
+         .units = "m",
+         .meaning = "the longest surface panel (default: spacing; at least spacing)",
+         .optional = true,
+         .onlyWith = tank},
+        {.name = "freeSurface/wallSpacing",
+         .type = "scalar",
+         .example = "1",
+         .units = "m",
+         .meaning = "the end walls' and the bottom's panel length (default: farSpacing; > 0)",
+         .optional = true,
+         .onlyWith = tank},
+        {.name = "freeSurface/dampingLength",
+         .type = "scalar",
+         .example = "12.5",
+         .range = atLeast(0),
+         .units = "m",
+         .meaning = "the absorbing zone at each end (2 dampingLength < length)",
+         .onlyWith = tank},
+        {.name = "freeSurface/dampingStrength",
+         .type = "scalar",
+         .fallback = "3",
+         .range = atLeast(0),
+         .units = "-",
+         .meaning = "the absorbing zones' strength: their damping rate rises to dampingStrength sqrt(g / "
+                    "dampingLength) at the walls",
+         .onlyWith = tank},
+        {.name = "freeSurface/bodyPosition",
+         .type = "word",
+         .fallback = "moving",
+         .choices = {"mean", "moving"},
+         .meaning = "moving: the body condition where the body is; mean: at its mean position (the linear "
+                    "radiation problem; no vorticity; linear surface only)",
+         .onlyWith = tank},
+        {.name = "freeSurface/smoothingInterval",
+         .type = "integer",
+         .fallback = "5",
+         .range = atLeast(0),
+         .units = "-",
+         .meaning = "the nonlinear surface is smoothed every this many steps (0: never)",
+         .onlyWith = "nonlinear"},
+        {.name = "freeSurface/gauges",
+         .type = "list",
+         .fallback = "()",
+         .units = "m",
+         .meaning = "wave gauges at these x, inside the tank: their elevation in postProcessing/freeSurface",
+         .onlyWith = tank},
+        {.name = "freeSurface/vortexClearance",
+         .type = "scalar",
+         .example = "0.3",
+         .units = "m",
+         .meaning = "vortex elements stay this far below the surface (default: 2 farSpacing; >= 0)",
+         .optional = true,
+         .onlyWith = tank},
+        {.name = "freeSurface/breakingSlope",
+         .type = "scalar",
+         .fallback = "0.57735026918962573",
+         .range = greaterThan(0),
+         .units = "-",
+         .meaning = "a surface steeper than this stops the run with a message (tan 30 deg, Stokes' steepest wave)",
+         .onlyWith = tank},
+    };
+}
+
 FreeSurface::FreeSurface(const Dictionary& d, bool nonlinear)
-    : FreeSurface(readGeometry(d), d.getOrDefault<double>("g", 9.81, greaterThan(0.0)),
-                  d.get<double>("dampingLength", atLeast(0.0)),
-                  d.getOrDefault<double>("dampingStrength", 3.0, atLeast(0.0)),
-                  d.getChoice("bodyPosition", {"mean", "moving"}, "moving") == "mean", nonlinear) {
+    : FreeSurface(readGeometry(d), vortexSchemesKeys().get<double>(d, "freeSurface/g"),
+                  vortexSchemesKeys().get<double>(d, "freeSurface/dampingLength"),
+                  vortexSchemesKeys().get<double>(d, "freeSurface/dampingStrength"),
+                  vortexSchemesKeys().choice(d, "freeSurface/bodyPosition") == "mean", nonlinear) {
+    const KeyReference& keys = vortexSchemesKeys();
     if (nonlinear && bodyAtMean_)
         d.failAt("bodyPosition",
                  "bodyPosition mean is the linear radiation problem; the nonlinear surface needs the "
                  "body where it is (bodyPosition moving)");
-    if (nonlinear) smoothingInterval_ = d.getOrDefault<int>("smoothingInterval", smoothingInterval_, atLeast(0.0));
+    if (nonlinear) smoothingInterval_ = keys.get<int>(d, "freeSurface/smoothingInterval");
     if (2.0 * d.get<double>("dampingLength") >= d.get<double>("length"))
         d.failAt("dampingLength", "the two absorbing zones must leave room for the body (2 dampingLength < length)");
-    gauges_ = d.getOrDefault<std::vector<double>>("gauges", {});
-    clearance_ = d.getOrDefault<double>("vortexClearance", clearance_, atLeast(0.0));
-    breakingSlope_ = d.getOrDefault<double>("breakingSlope", breakingSlope_, greaterThan(0.0));
+    gauges_ = keys.get<std::vector<double>>(d, "freeSurface/gauges");
+    clearance_ = keys.getOr<double>(d, "freeSurface/vortexClearance", clearance_, atLeast(0.0));
+    breakingSlope_ = keys.get<double>(d, "freeSurface/breakingSlope");
     for (double x : gauges_)
         if (std::abs(x) >= 0.5 * tank_.length)
             d.failAt("gauges", "every gauge must lie inside the tank, |x| < length / 2");

@@ -1,5 +1,7 @@
 #include "vortex/summation/FastMultipole.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -305,9 +307,9 @@ private:
 };
 
 FastMultipole::FastMultipole(const Dictionary& dict)
-    : FastMultipole(dict.getOrDefault<double>("theta", 0.5, Range{0.0, 1.0, false, false}),
-                    dict.getOrDefault<int>("order", 12, between(0, maxOrder)),
-                    dict.getOrDefault<int>("leafSize", 32, atLeast(1))) {}
+    : FastMultipole(vortexSchemesKeys().get<double>(dict, "summation/theta"),
+                    vortexSchemesKeys().get<int>(dict, "summation/order"),
+                    vortexSchemesKeys().get<int>(dict, "summation/leafSize")) {}
 
 FastMultipole::FastMultipole(double theta, int order, int leafSize)
     : theta_(theta), order_(order), leafSize_(leafSize), workspace_(std::make_unique<Workspace>()) {}

@@ -1,5 +1,7 @@
 #include "vortex/summation/Treecode.hpp"
 
+#include "vortex/case/VortexKeys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -115,9 +117,9 @@ std::vector<int> mortonOrder(const std::vector<Vec2>& points) {
 }  // namespace
 
 Treecode::Treecode(const Dictionary& dict)
-    : Treecode(dict.getOrDefault<double>("theta", 0.5, Range{0.0, 1.0, false, false}),
-               dict.getOrDefault<int>("order", 12, between(0, 60)),
-               dict.getOrDefault<int>("leafSize", 32, atLeast(1))) {}
+    : Treecode(vortexSchemesKeys().get<double>(dict, "summation/theta"),
+                    vortexSchemesKeys().get<int>(dict, "summation/order"),
+                    vortexSchemesKeys().get<int>(dict, "summation/leafSize")) {}
 
 Treecode::Treecode(double theta, int order, int leafSize) : theta_(theta), order_(order), leafSize_(leafSize) {}
 
