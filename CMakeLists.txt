@@ -6,6 +6,8 @@ option(OP_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(OP_WERROR "Treat warnings as errors" OFF)
 option(OP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(OP_BUILD_TESTS "Build the unit tests" ON)
+# The validations (test/unit/<module>/validation) and the micro-benchmarks: the sanitizer build runs neither.
+option(OP_BUILD_VALIDATION "Build the validation tests and the benchmarks" ON)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

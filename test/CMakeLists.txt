@@ -53,9 +53,12 @@ set_tests_properties("tools: the 2D added-mass boundary elements give the square
 
 # Physics validations written as Catch2 tests (test/unit/<module>/validation/*.cpp): seconds in Release but minutes
 # under the sanitizers, so they are labelled "validation" (./Alltest runs them, ./Alltest -fast and -sanitize not).
-foreach(module fluid solid vortex)
-  op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
-endforeach()
+# Not built where they would not run (OP_BUILD_VALIDATION off: the sanitizer build, whose pass runs "fast" only).
+if(OP_BUILD_VALIDATION)
+  foreach(module fluid solid vortex)
+    op_add_catch_tests(validation_${module} ${module} unit/${module}/validation "${module} validation: " validation)
+  endforeach()
+endif()
 
 # Solver tests: Catch2 cases that run a solver's binary (its path in OP_<SOLVER>) on small cases in a temporary
 # folder, e.g. a restart against the straight run; a second or two each in Release, so labelled "fast".
@@ -65,7 +68,7 @@ if(TARGET vortexPlate)
   add_dependencies(solver_vortexPlate vortexPlate)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+if(OP_BUILD_VALIDATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tutorials/CMakeLists.txt)
