@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "particles/kernels/KernelSelection.hpp"
@@ -43,7 +44,8 @@ const KeyReference& gravityKeys() {
                  .type = "vector",
                  .example = "(0 -9.81)",
                  .units = "m/s^2",
-                 .meaning = "the acceleration of gravity, (x y) in 2D or (x y z) in 3D"},
+                 .meaning = "the acceleration of gravity, (x y) in 2D or (x y z) in 3D; |g| at most 1e4 (a thousand "
+                            "times the Earth's: more is a typo)"},
                 {.name = "dimensions",
                  .type = "dimension set",
                  .fallback = "[0 1 -2 0 0 0 0]",
@@ -60,15 +62,17 @@ const KeyReference& fluidPropertiesKeys() {
             {.name = "rho0",
              .type = "scalar",
              .example = "1000",
-             .range = greaterThan(0),
+             .range = Range{0.0, 1e5, false, true},
              .units = "kg/m^3",
-             .meaning = "the reference density (a dimension set before the value is checked)"},
+             .meaning = "the reference density (a dimension set before the value is checked; above 1e5, four times "
+                        "the densest metal's, is a typo)"},
             {.name = "c0",
              .type = "scalar",
              .example = "20",
-             .range = greaterThan(0),
+             .range = Range{0.0, 1e5, false, true},
              .units = "m/s",
-             .meaning = "the numerical sound speed, about ten times the fastest flow (or soundSpeed { })"},
+             .meaning = "the numerical sound speed, about ten times the fastest flow (or soundSpeed { }; above 1e5, "
+                        "eight times sound in diamond, is a typo)"},
             {.name = "soundSpeed",
              .type = "dictionary",
              .meaning = "c0 = factor sqrt(|g| referenceHeight)",
@@ -322,10 +326,27 @@ const bool described = (gravityKeys(), fluidPropertiesKeys(), sphSchemesKeys(), 
 
 }  // namespace
 
+namespace {
+
+std::string number(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+}  // namespace
+
 template <int Dim>
 Vec<Dim> readGravity(const Dictionary& g) {
     gravityKeys().markUsed(g, "dimensions");
-    return gravityKeys().get<Vec<Dim>>(g, "value");
+    const Vec<Dim> value = gravityKeys().get<Vec<Dim>>(g, "value");
+    // a thousand Earth gravities: more would overflow the pressure scale rho0 c0^2 it sets, or is a typo
+    if (!(value.norm() <= 1e4)) {
+        std::string components;
+        for (int d = 0; d < Dim; ++d) components += (d ? " " : "") + number(value[d]);
+        g.failAt("value", "g = (" + components + ") m/s^2: |g| is above 1e4, a thousand times the Earth's");
+    }
+    return value;
 }
 
 template <int Dim>
@@ -342,6 +363,11 @@ void readFluidProperties(const Dictionary& fp, double gMag, FluidParameters& p, 
         const double height = keys.get<double>(s, "soundSpeed/referenceHeight");
         if (gMag <= 0) s.fail("c0 from factor sqrt(g H) needs gravity; give c0 directly");
         p.c0 = factor * std::sqrt(gMag * height);
+        // the same bound as c0's, named by the keys that make it
+        if (!(p.c0 <= keys.key("c0").range->max.value()))
+            s.fail("factor " + number(factor) + " sqrt(|g| " + number(gMag) + " referenceHeight " +
+                   number(height) + ") gives c0 = " + number(p.c0) +
+                   " m/s, above 1e5 (eight times sound in diamond): check factor and referenceHeight");
     }
     const Dictionary& eos = keys.subDict(fp, "equationOfState");
     p.eos.type = keys.choice(eos, "equationOfState/type") == "linear" ? EquationOfState::Type::linear

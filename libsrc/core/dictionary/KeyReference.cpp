@@ -1,5 +1,7 @@
 #include "core/dictionary/KeyReference.hpp"
 
+#include "core/dictionary/DictionaryImpl.hpp"
+
 #include <algorithm>
 #include <list>
 #include <sstream>
@@ -127,7 +129,7 @@ double KeyReference::getDimensioned(const Dictionary& d, const std::string& key,
     const double v = required(k) ? d.getDimensioned(leaf(key), dims)
                                  : d.getDimensionedOrDefault(leaf(key), dims, parsed<double>(*this, k));
     if (k.range && !k.range->contains(v))
-        d.failAt(leaf(key), "the value " + std::to_string(v) + " is out of range: it must be " + k.range->describe());
+        d.failAt(leaf(key), "the value " + formatNumber(v) + " is out of range: it must be " + k.range->describe());
     return v;
 }
 

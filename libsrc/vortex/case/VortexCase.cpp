@@ -112,9 +112,10 @@ const KeyReference& vortexFluidPropertiesKeys() {
                 {.name = "rho",
                  .type = "scalar",
                  .example = "1000",
-                 .range = greaterThan(0),
+                 .range = Range{0.0, 1e5, false, true},
                  .units = "kg/m^3",
-                 .meaning = "the density (a dimension set before the value is checked)"},
+                 .meaning = "the density (a dimension set before the value is checked; above 1e5, four times the "
+                            "densest metal's, is a typo)"},
                 {.name = "nu",
                  .type = "scalar",
                  .example = "1e-6",
