@@ -20,6 +20,7 @@
 #include "core/app/CommandLine.hpp"
 #include "core/app/Log.hpp"
 #include "core/app/RunGuarded.hpp"
+#include "core/app/StepLimit.hpp"
 #include "core/time/Time.hpp"
 #include "functionObjects/OutputFile.hpp"
 #include "vortex/case/VortexCase.hpp"
@@ -30,7 +31,9 @@ namespace {
 
 int run(int argc, char** argv) {
     op::CommandLine cmd("vortexPlate", "2D vortex method for a plate in forced motion (Cases 1, 2 and 3).");
+    op::addTimeLoopOptions(cmd);
     if (!cmd.parse(argc, argv)) return 0;
+    const long maxSteps = op::stepLimit(cmd);
     op::printBanner(std::cout, cmd);
     op::Time time(cmd.caseDir());
     const bool restart = op::vortex::startsFromTimeFolder(time);
@@ -121,6 +124,10 @@ int run(int argc, char** argv) {
         }
         if (time.writeTime()) output.write(time, flow);
         monitor.endStep(time.value(), flow.blobs().size(), time.elapsedCpuTime(), time.elapsedClockTime());
+        if (maxSteps > 0 && monitor.steps() >= maxSteps) {
+            std::cout << "Stopped after " << maxSteps << " steps (-steps)\n";
+            break;
+        }
     }
     if (time.timeIndex() > time.startTimeIndex()) {  // the last step's force (step() evaluates at the next start)
         flow.evaluateForceAtEnd();

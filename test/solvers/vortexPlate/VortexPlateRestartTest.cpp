@@ -110,9 +110,10 @@ struct VortexPlateCase {
     }
 
     // Runs the solver in the case; its exit status, the log in log.<n>, the error stream in err.<n>.
-    int run(int n) const {
+    int run(int n, const std::string& options = "") const {
         const std::string command = std::string("cd '") + dir.string() + "' && '" + OP_VORTEXPLATE +
-                                    "' -threads 1 > log." + std::to_string(n) + " 2> err." + std::to_string(n);
+                                    "' -threads 1 " + options + " > log." + std::to_string(n) + " 2> err." +
+                                    std::to_string(n);
         const int status = std::system(command.c_str());
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
@@ -281,4 +282,20 @@ TEST_CASE("a restart of a free plate on a heave spring continues bit for bit", "
     checkRestartContinuesBitForBit(noSurface, 0.03125, coreSpreading, false,
                                    "motion { type free; submergence 1; mass 400; stiffness 8000; "
                                    "initialDisplacement 0.2; }");
+}
+
+TEST_CASE("vortexPlate -steps N runs N steps, writes the write times within them and the force of each step",
+          "[vortex][steps]") {
+    TemporaryFolder tmp;
+    const VortexPlateCase c(tmp.dir, "stepped", noSurface);
+    REQUIRE(c.run(1, "-steps 12") == 0);  // 12 steps of 0.03125 s: past the write time 0.25 s, short of 1 s
+    CHECK_THAT(readText(c.dir / "log.1"), Catch::Contains("Stopped after 12 steps (-steps)"));
+    CHECK(c.seriesTimes("vortexElements.vtp.series") == std::vector<double>{0.25});
+    std::istringstream rows(readText(c.dir / "postProcessing" / "forces" / "0" / "force.dat"));
+    int count = 0;
+    for (std::string line; std::getline(rows, line);)
+        if (!line.empty() && line[0] != '#') ++count;
+    CHECK(count == 12);  // one row a step: each written by the next step, the last at the run's end
+    REQUIRE(c.run(2, "-steps 0") == 1);
+    CHECK_THAT(c.err(2), Catch::Contains("-steps") && Catch::Contains("positive whole number"));
 }
