@@ -14,6 +14,7 @@ struct LoneRun {
     double deepest = 0;     // largest depth past a face over the run [dx]
     double energyRise = 0;  // largest rise of u^2/2 + g y above its start, over g y at the start
     double lowest = 1e30;   // lowest height reached [m]
+    double lateLow = 1e30, lateHigh = -1e30, lateFastest = 0;  // over the last second: height range [m], speed
     op::Vec2 x0, x, u;
 };
 
@@ -61,6 +62,11 @@ LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionR
         const double e = 0.5 * (u(i, 0) * u(i, 0) + u(i, 1) * u(i, 1)) + g * ps.x(1)[i];
         run.energyRise = std::max(run.energyRise, (e - g * start[1]) / (g * start[1]));
         run.lowest = std::min(run.lowest, ps.x(1)[i]);
+        if (t > duration - 1.0) {
+            run.lateLow = std::min(run.lateLow, ps.x(1)[i]);
+            run.lateHigh = std::max(run.lateHigh, ps.x(1)[i]);
+            run.lateFastest = std::max(run.lateFastest, std::hypot(u(i, 0), u(i, 1)));
+        }
     }
     const auto& s = solver.scene();
     const std::size_t i = s.fluidBegin();
@@ -71,18 +77,31 @@ LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double repulsionR
 
 }  // namespace
 
-// The walls issue asks that such a particle come to rest on the floor; it does not: the Adami pressure it meets
-// is an almost elastic spring: the particle turns 1.4 dx above the face, before the repulsion's range, and over 3 s
-// keeps bouncing to about 4 dx of its 10 dx. What is asserted is what holds: it never gets into the floor and the
-// bounces create no energy.
-TEST_CASE("a lone particle dropped onto a floor stays out of it and bounces without gaining energy",
+// The walls issue asks that such a particle come to rest on the floor. The Adami pressure it meets is a stiff spring
+// (it turns 1.4 dx above the face, before the repulsion's range), and the artificial viscosity with the no-slip
+// wall's mirrored velocity takes a part of each bounce: after 3 s it still bounces to about 4 dx of its 10 dx, after
+// 20 s it rests, hovering about 2.2 dx above the face (a lone particle's kernel meets the wall from there; a fluid
+// row rests at 0.5 dx). It never gets into the floor and the bounces create no energy.
+TEST_CASE("a lone particle dropped onto a floor stays out of it, creates no energy and comes to rest above it",
           "[deltaSph][walls]") {
-    const LoneRun run = dropLoneParticle(op::Vec2(0.1, 0.1), false, 0.75, 3.0);  // lands at 1.4 m/s after 0.14 s
-    INFO("deepest " << run.deepest << " dx, lowest y = " << run.lowest / dx << " dx, at the end y = " << run.x[1] / dx
-                    << " dx, |u| " << run.u.norm() << " m/s; energy rise " << run.energyRise);
-    CHECK(run.deepest <= 0.1);  // the walls issue's check
-    CHECK(run.lowest > 0);      // on the floor's fluid side throughout
-    CHECK(run.energyRise < 0.01);
+    for (double repulsion : {0.75, 0.0}) {  // the dam breaks' setting, and Adami alone (the default)
+        INFO("repulsion range " << repulsion << " dx");
+        const LoneRun run = dropLoneParticle(op::Vec2(0.1, 0.1), false, repulsion, 20.0);  // lands at 1.4 m/s at 0.14 s
+        INFO("deepest " << run.deepest << " dx, lowest y = " << run.lowest / dx
+                        << " dx, at the end y = " << run.x[1] / dx << " dx, |u| " << run.u.norm()
+                        << " m/s; energy rise " << run.energyRise << "; over the last "
+                        << "second y in " << run.lateLow / dx << ".." << run.lateHigh / dx << " dx, |u| at most "
+                        << run.lateFastest << " m/s");
+        CHECK(run.deepest <= 0.1);  // the walls issue's check
+        CHECK(run.lowest > 0);      // on the floor's fluid side throughout
+        CHECK(run.energyRise < 0.01);
+        // at rest: over the last second its motion holds less than 1 % of the energy it fell with, g h0 (measured
+        // 1e-4), and its height varies by less than 1 % of h0 (0.1 dx; measured 0.04 dx)
+        const double h0 = run.x0[1];
+        CHECK(0.5 * run.lateFastest * run.lateFastest < 0.01 * g * h0);
+        CHECK(run.lateHigh - run.lateLow < 0.01 * h0);
+        CHECK(run.x[1] < 3 * dx);  // on the floor: within its kernel's reach of the face (3h = 4 dx)
+    }
 }
 
 TEST_CASE("a lone particle released beside a vertical wall falls along it", "[deltaSph][walls]") {
