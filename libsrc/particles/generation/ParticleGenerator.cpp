@@ -1,5 +1,8 @@
 #include "particles/generation/ParticleGenerator.hpp"
 
+#include "particles/generation/InitialFields.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -80,12 +83,26 @@ struct InitialValue {
 };
 
 template <int Dim>
-std::vector<InitialValue<Dim>> readInitialValues(const Dictionary* fields) {
+std::vector<InitialValue<Dim>> readInitialValues(const Dictionary* fields, ParticleKind kind) {
     std::vector<InitialValue<Dim>> result;
     if (!fields) return result;
+    const std::vector<std::string> valid = initialFieldNames(kind);
     for (const auto& e : fields->entries()) {
         InitialValue<Dim> v;
         v.name = e.keyword();
+        if (v.name == "position") fields->failAt(e.keyword(), "position is set by the region's shape, not as a field");
+        if (std::find(valid.begin(), valid.end(), v.name) == valid.end()) {
+            std::string list;
+            for (const std::string& n : valid) list += (list.empty() ? "" : " ") + n;
+            const std::string near = nearestMatch(v.name, valid);
+            fields->failAt(e.keyword(),
+                           "no solver reads a field '" + v.name + "' at the start of " + kindName(kind) +
+                               " particles (valid: " + list + ")" +
+                               (v.name == "pressure" ? "; the fluid's pressure comes from its density by the "
+                                                       "equation of state: give density"
+                                : near.empty()       ? ""
+                                                     : "; did you mean '" + near + "'?"));
+        }
         if (!e.isDict() && !e.tokens().empty() && e.tokens()[0].text == "(")
             v.values = fields->get<std::vector<double>>(e.keyword());
         else
@@ -104,7 +121,6 @@ std::vector<InitialValue<Dim>> readInitialValues(const Dictionary* fields) {
                                             std::to_string(nComponents(FieldType::symmTensor, Dim)) +
                                             " (symmTensor) or " + std::to_string(Dim * Dim) +
                                             " (tensor) numbers, found " + std::to_string(n));
-        if (v.name == "position") fields->failAt(e.keyword(), "position is set by the region's shape, not as a field");
         result.push_back(std::move(v));
     }
     return result;
@@ -156,7 +172,7 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
         info.material = rd.getOrDefault<std::string>("material", info.name);
         Pending p;
         p.begin = points.size();
-        p.values = readInitialValues<Dim>(rd.subDictPtr("fields"));
+        p.values = readInitialValues<Dim>(rd.subDictPtr("fields"), info.kind);
 
         auto add = [&](const Vec<Dim>& r) {
             points.push_back(r);

@@ -24,7 +24,7 @@ TEST_CASE("a dam-break column in a tank: exact counts, wall layers cover the ker
         dimension 2; spacing 0.05; wallLayers auto; kernel { type wendlandC2; hdx 1.41; }
         regions {
             walls { type tank; kind wall; min (0 0); max (4 3); }
-            water { type box; kind fluid; material water; min (0 0); max (1 2); fields { velocity (1 0); pressure 5; } }
+            water { type box; kind fluid; material water; min (0 0); max (1 2); fields { velocity (1 0); density 1010; } }
         })");
     // Support 2 h = 2.82 dx needs 3 layers; the tank is open at the top.
     CHECK(g.settings.wallLayers == 3);
@@ -40,9 +40,9 @@ TEST_CASE("a dam-break column in a tank: exact counts, wall layers cover the ker
     CHECK(*ids.rbegin() == static_cast<std::int64_t>(ps.size()) - 1);
     // Fields: set in the fluid, zero in the walls.
     const auto& u = ps.field("velocity");
-    const auto& p = ps.field("pressure");
+    const auto& rho = ps.field("density");
     CHECK(u(0, 0) == 1.0);
-    CHECK(p(0) == 5.0);
+    CHECK(rho(0) == 1010.0);
     CHECK(u(ps.kindBegin(ParticleKind::wall), 0) == 0.0);
     CHECK(ps.field("volume")(0) == Approx(0.0025));
     // No particle overlaps another: the lattice keeps them dx apart.
@@ -117,9 +117,23 @@ TEST_CASE("generation errors name the file, the line and the key", "[generator]"
         message("dimension 2;\nspacing 1;\nregions { a { type box; kind fluid; min (0 0); max (0.1 0.1); } }\n");
     CHECK_THAT(empty, Catch::Contains("holds no particle"));
     const std::string badField = message(
-        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { u (1 2 3 4 "
-        "5); } } }\n");
-    CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("fields/u") && Catch::Contains("found 5"));
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { velocity (1 2 "
+        "3 4 5); } } }\n");
+    CHECK_THAT(badField, Catch::Contains(":4:") && Catch::Contains("fields/velocity") && Catch::Contains("found 5"));
+    // a field no solver reads at the start would be written and ignored: the issue's misspelt qelocity, and the
+    // fluid's pressure, which its density sets
+    const std::string unread = message(
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { qelocity "
+        "(1 0); } } }\n");
+    CHECK_THAT(unread, Catch::Contains(":4:") && Catch::Contains("qelocity") && Catch::Contains("did you mean 'velocity'"));
+    const std::string pressure = message(
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1);\n fields { pressure "
+        "5; } } }\n");
+    CHECK_THAT(pressure, Catch::Contains("give density") && Catch::Contains("valid: velocity density"));
+    const std::string wallDensity = message(
+        "dimension 2;\nspacing 0.1;\nregions { a { type box; kind wall; min (0 0); max (1 1);\n fields { density "
+        "1000; } } }\n");
+    CHECK_THAT(wallDensity, Catch::Contains("wall particles (valid: velocity)"));
     const std::string misspelt = message(
         "dimension 2;\nspacing 0.1;\nregions { a { type box; kind fluid; min (0 0); max (1 1); materal x; } }\n");
     CHECK_THAT(misspelt, Catch::Contains("materal") && Catch::Contains("material"));
