@@ -9,6 +9,7 @@
 //       force (impulse of all vorticity, or the linear pressure force; in unbounded fluid also by pressure
 //       integration with the vorticity) -> postProcessing/forces/<startTime>/force.dat
 //       free surface: volume and gauges -> postProcessing/freeSurface/<startTime>/surface.dat
+//       function objects (controlDict functions { }, e.g. hydrodynamicCoefficients: added mass and damping per period)
 //       write vortex elements and panels (and the vorticity grid, if set) at write times
 #include <cmath>
 #include <iostream>
@@ -22,6 +23,7 @@
 #include "core/app/RunGuarded.hpp"
 #include "core/app/StepLimit.hpp"
 #include "core/time/Time.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "functionObjects/OutputFile.hpp"
 #include "vortex/case/VortexCase.hpp"
 #include "vortex/case/VortexOutput.hpp"
@@ -32,6 +34,8 @@ namespace {
 int run(int argc, char** argv) {
     op::CommandLine cmd("vortexPlate", "2D vortex method for a plate in forced motion (Cases 1, 2 and 3).");
     op::addTimeLoopOptions(cmd);
+    cmd.addListing("listFunctionObjects", "print the types of function object controlDict's functions { } can hold",
+                   op::FunctionObjectRegistry<op::vortex::VortexFlow>::names());
     if (!cmd.parse(argc, argv)) return 0;
     const long maxSteps = op::stepLimit(cmd);
     op::printBanner(std::cout, cmd);
@@ -58,10 +62,13 @@ int run(int argc, char** argv) {
                              std::to_string(flow.freeSurface()->maxTimeStep()) +
                              " s (RK4 on the shortest surface wave, two panels long); reduce deltaT or enlarge "
                              "freeSurface/spacing in system/vortexSchemes");
+    // controlDict's functions { }, their keys checked before a dry run ends, started before any output is written
+    op::FunctionObjectList<op::vortex::VortexFlow> functions(time, cmd.functionObjects());
     if (cmd.dryRun()) {
         std::cout << "\nDry run: every dictionary read and checked; nothing written\n\nEnd\n";
         return 0;
     }
+    functions.start(time, flow);
     op::vortex::VortexOutput output(time, vortexCase.grid);
     op::OutputFile forces(
         cmd.caseDir(), "forces", time.startTimeName(), "force.dat",
@@ -109,6 +116,7 @@ int run(int argc, char** argv) {
         ++time;
         monitor.timeStep(time.value(), time.deltaT(), false);
         flow.step(time.deltaT());
+        functions.step(time, flow);
         if (const std::string report = flow.diffusion().lastStepReport(); !report.empty()) std::cout << report << '\n';
         // The first step of a run has no last step (a restart's was written by the run it continues).
         if (time.timeIndex() > time.startTimeIndex() + 1) writeForceRow();
@@ -132,6 +140,9 @@ int run(int argc, char** argv) {
     if (time.timeIndex() > time.startTimeIndex()) {  // the last step's force (step() evaluates at the next start)
         flow.evaluateForceAtEnd();
         writeForceRow();
+        // the function objects see that last force too (hydrodynamicCoefficients closes the last period with it;
+        // what they saw at this time already is not counted twice)
+        functions.step(time, flow);
     }
     monitor.end();
     return 0;

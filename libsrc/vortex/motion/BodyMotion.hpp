@@ -6,6 +6,7 @@
 // The smooth ramp avoids an impulsive start. Or `free` (FreeHeave.hpp): the body heaves on a spring under the
 // fluid's force.
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,12 @@ namespace op::vortex {
 struct MotionSegment {
     double start = 0.0;
     Vec2 position = Vec2::Zero(), velocity = Vec2::Zero(), acceleration = Vec2::Zero();
+};
+
+// A forced translation x_0 + A sin(omega t) r(t) e (heave, sway): what a Fourier projection of the force needs.
+struct HarmonicTranslation {
+    Vec2 direction = Vec2::Zero();
+    double amplitude = 0.0, period = 0.0, rampTime = 0.0;
 };
 
 class BodyMotion {
@@ -37,6 +44,8 @@ public:
     virtual double angle(double) const { return 0.0; }
     virtual double angularVelocity(double) const { return 0.0; }
     virtual double angularAcceleration(double) const { return 0.0; }
+    // The forced harmonic translation, if the motion is one (heave, sway).
+    virtual std::optional<HarmonicTranslation> harmonicTranslation() const { return std::nullopt; }
 
     // A body that moves under the fluid's force instead of a prescribed law (FreeHeave.hpp): the flow gives it
     // the panel method's added mass once, and at the start of each step the fluid's force over the last step.
@@ -60,6 +69,9 @@ public:
     double period() const override { return period_; }
     Vec2 meanPosition() const override { return centre_; }
     Vec2 excursion() const override { return amplitude_ * direction_.cwiseAbs(); }
+    std::optional<HarmonicTranslation> harmonicTranslation() const override {
+        return HarmonicTranslation{direction_, amplitude_, period_, rampTime_};
+    }
 
 private:
     Vec2 centre_, direction_;
