@@ -1,12 +1,12 @@
 // vortexPlate's hydrodynamicCoefficients function object: per period of a forced heave, the added mass and damping
 // by Fourier projection of the force. Without vorticity the force is -m_a x'' (VortexFlowTest), so each period's
 // added mass is the panel method's and its damping zero; with shedding (Case 3) the plate is damped.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <unistd.h>
 
 #include "core/Error.hpp"
 #include "core/time/Time.hpp"
@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path caseFolder(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("opHydrodynamicCoefficients_" + name + "_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("opHydrodynamicCoefficients_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir / "system");
     std::ofstream(dir / "system" / "controlDict")
@@ -65,9 +66,10 @@ std::vector<HydrodynamicCoefficients::Period> run(const fs::path& dir, VortexFlo
 
 }  // namespace
 
-TEST_CASE("hydrodynamicCoefficients: without vorticity each period's added mass is the panel method's and the damping "
-          "zero",
-          "[vortex][functionObjects]") {
+TEST_CASE(
+    "hydrodynamicCoefficients: without vorticity each period's added mass is the panel method's and the damping "
+    "zero",
+    "[vortex][functionObjects]") {
     const fs::path dir = caseFolder("case1");
     VortexFlow flow = heavingPlate("none", heave);
     const double ma = flow.potential().addedMass(1000.0)(1, 1);
@@ -95,11 +97,13 @@ TEST_CASE("hydrodynamicCoefficients: without vorticity each period's added mass 
 TEST_CASE("hydrodynamicCoefficients: the shedding plate (Case 3) is damped, and a free body is refused",
           "[vortex][functionObjects]") {
     const fs::path dir = caseFolder("case3");
-    VortexFlow flow = heavingPlate("faceSheetAndCorners", heave);
-    const auto periods = run(dir, flow, 300);
-    REQUIRE(periods.size() == 2);
+    // a 1 s period: the ramp's and one whole period in 100 steps (the wake's blobs make each step dearer)
+    VortexFlow flow =
+        heavingPlate("faceSheetAndCorners", "type heave; submergence 0; amplitude 0.1; period 1; rampPeriods 1;");
+    const auto periods = run(dir, flow, 100);
+    REQUIRE(periods.size() == 1);
     INFO("C_D " << periods.back().dragCoefficient << ", C_a " << periods.back().addedMassRatio);
-    CHECK(periods.back().dragCoefficient > 1.0);  // KC = 0.63: C_D of order 10 (heavingPlate's README)
+    CHECK(periods.back().dragCoefficient > 1.0);  // potential flow: below 1e-2; here 6.4 (KC 0.63, after the ramp)
     CHECK(periods.back().damping > 0.0);
     VortexFlow free = heavingPlate("none", "type free; submergence 1; mass 100; stiffness 1000;");
     op::Time time(dir);
