@@ -32,13 +32,11 @@ function(op_add_catch_tests exe module folder prefix label)
   endforeach()
   target_link_libraries(${exe} PRIVATE op_catch_main)
   target_compile_definitions(${exe} PRIVATE OP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  # The fluid validations run one thread each: under ctest -j 2 two of them with two OpenMP threads apiece spin
-  # against each other and took three times as long (145 s against 36 s for the Poiseuille case).
-  set(environment "")
-  if(exe STREQUAL "validation_fluid")
-    set(environment ENVIRONMENT OMP_NUM_THREADS=1)
-  endif()
-  catch_discover_tests(${exe} TEST_PREFIX "${prefix}" PROPERTIES LABELS ${label} ${environment}
+  # Every Catch2 test runs one OpenMP thread: under ctest -j 2 two tests with two threads apiece spin against each
+  # other at every parallel region's barrier (the fluid validations took three times as long, 145 s against 36 s for
+  # the Poiseuille case; a lone particle's 4 s run with mDBC walls took 246 s under the sanitizers, its thousands of
+  # tiny regions each waiting for a thread the other test held).
+  catch_discover_tests(${exe} TEST_PREFIX "${prefix}" PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 

@@ -442,7 +442,12 @@ void VortexFlow::step(double dt) {
     // 1. the bound sheet at t, and the force from the change of impulse over the last step, which moves a free
     //    body over this one
     updateForce(t);
-    if (motion_->responds()) motion_->startStep(t, dt, force_);
+    if (motion_->responds()) {
+        motion_->startStep(t, dt, force_);
+        // the linear pressure force belongs to t itself: with the acceleration the body now has there, so that the
+        // force reported and the motion reported agree (the split took out exactly the part that changes)
+        if (freeSurface_ && freeSurface_->bodyAtMeanPosition()) force_ = pressureForce(t);
+    }
     if (freeSurface_ && freeSurface_->bodyAtMeanPosition()) {
         stepWithFreeSurface(t, dt);
         return;

@@ -47,15 +47,17 @@ std::unique_ptr<VortexFlow> freePlate(const std::string& creation, double massRa
 std::vector<double> upCrossings(const std::vector<double>& t, const std::vector<double>& z) {
     std::vector<double> out;
     for (std::size_t i = 1; i < z.size(); ++i)
-        if (z[i - 1] < 0.0 && z[i] >= 0.0) out.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-z[i - 1]) / (z[i] - z[i - 1]));
+        if (z[i - 1] < 0.0 && z[i] >= 0.0)
+            out.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-z[i - 1]) / (z[i] - z[i - 1]));
     return out;
 }
 
 }  // namespace
 
-TEST_CASE("free heave without vorticity: the period is 2 pi sqrt((M + m_a)/k) and the energy is kept, also for a "
-          "body ten times lighter than its added mass",
-          "[vortex][motion][free]") {
+TEST_CASE(
+    "free heave without vorticity: the period is 2 pi sqrt((M + m_a)/k) and the energy is kept, also for a "
+    "body ten times lighter than its added mass",
+    "[vortex][motion][free]") {
     for (double massRatio : {1.0, 0.1}) {
         INFO("M / (rho pi B^2 / 4) = " << massRatio);
         auto flow = freePlate("none", massRatio, 0.0, 0.05);
@@ -137,17 +139,23 @@ TEST_CASE("a free body under a free surface takes the tank's added mass and lose
     CHECK(body.addedMass() > 0.8 * unbounded);
     const double k = body.properties().stiffness, M = body.properties().mass, dt = 0.02;
     std::vector<double> t, z;
+    double worstSplit = 0.0;
     for (int s = 0; s < 300; ++s) {
         flow->step(dt);
         t.push_back(flow->time());
         z.push_back(flow->bodyPosition().y() + 1.0);
+        // the force reported is the pressure force with the acceleration reported: F + m_a a = F', the split's
+        const double a = flow->motion().acceleration(flow->forceTime()).y();
+        worstSplit =
+            std::max(worstSplit, std::abs(flow->force().y() + body.addedMass() * a - body.forceWithoutAddedMass()));
     }
+    CHECK(worstSplit < 1e-9 * body.addedMass() * 9.81);
     std::vector<double> peaks;
     for (std::size_t i = 1; i + 1 < z.size(); ++i)
         if (z[i] > 0.0 && z[i] > z[i - 1] && z[i] >= z[i + 1]) peaks.push_back(z[i]);
     REQUIRE(peaks.size() >= 2);
     INFO("tops " << peaks[0] << ", " << peaks[1] << " (M " << M << ", k " << k << ")");
-    CHECK(peaks[0] < 0.05);         // radiated waves take energy: each top lower than the last
+    CHECK(peaks[0] < 0.05);  // radiated waves take energy: each top lower than the last
     CHECK(peaks[1] < peaks[0]);
     CHECK(peaks[1] > 0.5 * peaks[0]);  // but a plate 2a deep radiates weakly at K a = 0.5
 }
@@ -157,8 +165,8 @@ TEST_CASE("a free body's keys are checked", "[vortex][motion][free]") {
         op::Dictionary::fromString("type free;\nsubmergence 1;\nmass 10;\nstiffness 0;\n", "constant/bodyProperties");
     CHECK_THROWS_WITH(selectBodyMotion(noSpring),
                       Catch::Contains("constant/bodyProperties:4") && Catch::Contains("stiffness"));
-    const auto forcedKey = op::Dictionary::fromString("type free;\nmass 10;\nstiffness 100;\namplitude 0.1;\n",
-                                                      "constant/bodyProperties");
+    const auto forcedKey =
+        op::Dictionary::fromString("type free;\nmass 10;\nstiffness 100;\namplitude 0.1;\n", "constant/bodyProperties");
     auto motion = selectBodyMotion(forcedKey);
     CHECK_THROWS_WITH(forcedKey.checkUnused(), Catch::Contains("amplitude"));
 }
