@@ -324,10 +324,6 @@ namespace {
 
 const bool described = (gravityKeys(), fluidPropertiesKeys(), sphSchemesKeys(), true);
 
-}  // namespace
-
-namespace {
-
 std::string number(double v) {
     std::ostringstream os;
     os << v;

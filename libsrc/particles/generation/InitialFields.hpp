@@ -5,7 +5,7 @@
 //   fluid: velocity, density (deltaSphFluid's FluidFields; initialisation hydrostatic sets the density itself)
 //   wall:  velocity (a sliding wall's, for the no-slip condition)
 //   solid: velocity, density (sphSolidFoam's and fsiCoupled's SolidScene)
-//   rigid: velocity
+//   rigid: none (no solver reads the kind yet: deltaSphFluid refuses it)
 #include <string>
 #include <vector>
 
@@ -19,8 +19,9 @@ inline std::vector<std::string> initialFieldNames(ParticleKind kind) {
         case ParticleKind::solid:
             return {"velocity", "density"};
         case ParticleKind::wall:
-        case ParticleKind::rigid:
             return {"velocity"};
+        case ParticleKind::rigid:
+            return {};
     }
     return {};
 }

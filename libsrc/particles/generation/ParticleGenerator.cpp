@@ -97,7 +97,7 @@ std::vector<InitialValue<Dim>> readInitialValues(const Dictionary* fields, Parti
             const std::string near = nearestMatch(v.name, valid);
             fields->failAt(e.keyword(),
                            "no solver reads a field '" + v.name + "' at the start of " + kindName(kind) +
-                               " particles (valid: " + list + ")" +
+                               " particles (valid: " + (list.empty() ? "none" : list) + ")" +
                                (v.name == "pressure" ? "; the fluid's pressure comes from its density by the "
                                                        "equation of state: give density"
                                 : near.empty()       ? ""

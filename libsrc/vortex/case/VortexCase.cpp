@@ -287,9 +287,6 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
       << "\n";
     s << (grid ? grid->description() : "No vorticity grid (no vorticityGrid in system/vortexSchemes)") << "\n";
     VortexCase c;
-    // a free body's excursion bound needs its added mass, which the flow gives it: the check follows the flow's set-up
-    if (freeSurface && !motion->responds())
-        checkBodyStaysInTank(contour, *motion, *freeSurface, creation->releases(), body.subDict("motion"));
     const bool releases = creation->releases();
     c.flow = std::make_unique<VortexFlow>(std::move(contour), std::move(motion), std::move(summation),
                                           std::move(creation), std::move(diffusion), p, startTime);
@@ -299,19 +296,18 @@ VortexCase readVortexCase(const std::filesystem::path& caseDir, double startTime
         schemes.subDict("freeSurface").failAt("bodyPosition", e.what());
     }
     c.flow->setMerging(std::move(merging));
-    if (c.flow->freeSurface() && c.flow->motion().responds())
+    // after the flow's set-up: a free body's excursion bound needs the added mass the flow gives it
+    if (c.flow->freeSurface())
         checkBodyStaysInTank(c.flow->potential().contour(), c.flow->motion(), *c.flow->freeSurface(), releases,
                              body.subDict("motion"));
     if (const auto* free = dynamic_cast<const FreeHeave*>(&c.flow->motion())) {
         const FreeHeaveProperties& f = free->properties();
-        std::ostringstream m;
-        m << "Free heave on a spring: mass " << f.mass << " kg/m, stiffness " << f.stiffness << " N/m^2, damping "
+        s << "Free heave on a spring: mass " << f.mass << " kg/m, stiffness " << f.stiffness << " N/m^2, damping "
           << f.damping << " N s/m^2; added mass taken out of the force " << free->addedMass() << " kg/m ("
           << (c.flow->freeSurface() ? "the tank's, the surface held at Phi = 0" : "the panel method's")
           << "): natural period " << free->period() << " s without vorticity; rest at z = "
           << f.equilibrium << " m, start " << f.initialDisplacement << " m from it at " << f.initialVelocity
           << " m/s\n";
-        s << m.str();
     }
     c.grid = std::move(grid);
     c.summary = s.str();

@@ -4,8 +4,8 @@
 // the start of the last step (the force is the difference of impulses over a step). The last step's reported
 // values (force, sheet circulation, creation report) are recomputed by the next step but kept, so the state read
 // back equals the state written, and the diffusion model's step count (particleStrengthExchange remeshes every
-// remeshInterval of its steps), and a free body's motion over the last step. Not kept: the boundary solution, solved anew at every step, and the tank's
-// factorised matrix, a cache rebuilt from the geometry.
+// remeshInterval of its steps), and a free body's motion over the last step. Not kept: the boundary solution,
+// solved anew at every step, and the tank's factorised matrix, a cache rebuilt from the geometry.
 #include "vortex/blobs/VortexBlobs.hpp"
 #include "vortex/creation/VorticityCreation.hpp"
 #include "vortex/freeSurface/FreeSurface.hpp"

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/Error.hpp"
+#include "vortex/forces/FourierProjection.hpp"
 
 namespace op::vortex {
 
@@ -11,8 +12,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-const bool registered =
-    FunctionObjectRegistry<VortexFlow>::add<HydrodynamicCoefficients>("hydrodynamicCoefficients");
+const bool registered = FunctionObjectRegistry<VortexFlow>::add<HydrodynamicCoefficients>("hydrodynamicCoefficients");
 
 }  // namespace
 
@@ -73,14 +73,13 @@ void HydrodynamicCoefficients::finishPeriod(const VortexFlow& flow) {
     }
     // a period the samples cover (not one the run began inside of)
     if (covered > 0.99 * period_) {
-        c *= 2.0 / covered;
-        s *= 2.0 / covered;
+        const AddedMassDamping ab = addedMassAndDamping(Harmonic{2.0 * c / covered, 2.0 * s / covered}, amplitude_, w);
         Period p;
         p.index = index_;
         p.start = windowStart_;
         p.end = end;
-        p.addedMass = s / (amplitude_ * w * w);
-        p.damping = -c / (amplitude_ * w);
+        p.addedMass = ab.addedMass;
+        p.damping = ab.damping;
         p.addedMassRatio = p.addedMass / potential_;
         p.dragCoefficient = 3.0 * pi * p.damping / (4.0 * flow.parameters().rho * width_ * amplitude_ * w);
         periods_.push_back(p);

@@ -2,7 +2,8 @@
 // type hydrodynamicCoefficients;   (vortexPlate, a body in forced heave or sway)
 // The force's added mass and damping per period of the forced motion x(t) = A sin(omega t), by Fourier projection
 // of the force along the motion, F = -a x'' - b x' + (mean, higher harmonics), over each whole period after the
-// ramp (the midpoint rule on the force's samples, each at the middle of its step):
+// ramp (the midpoint rule on the force's samples, each at the middle of its step; FourierProjection.hpp's trapezoid
+// needs samples at the period's ends, which mid-step forces are not; its decomposition is used):
 //   a = (2 / T) int F sin(omega t) dt / (A omega^2),   b = -(2 / T) int F cos(omega t) dt / (A omega),
 // with a / a_pot against the panel method's potential added mass, and the energy-equivalent drag coefficient
 //   C_D = 3 pi b / (4 rho B A omega)   (int F U dt = -1/2 rho C_D B (A omega)^3 T 4 / (3 pi)),

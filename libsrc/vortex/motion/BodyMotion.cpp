@@ -41,7 +41,7 @@ const bool registeredFree = BodyMotionRegistry::add("free", [](const Dictionary&
     p.damping = keys.get<double>(dict, "motion/damping");
     p.initialDisplacement = keys.get<double>(dict, "motion/initialDisplacement");
     p.initialVelocity = keys.get<double>(dict, "motion/initialVelocity");
-    return std::make_unique<FreeHeave>(p, 0.0);
+    return std::make_unique<FreeHeave>(p);
 });
 
 }  // namespace

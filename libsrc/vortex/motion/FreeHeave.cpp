@@ -5,8 +5,7 @@
 
 namespace op::vortex {
 
-FreeHeave::FreeHeave(const FreeHeaveProperties& properties, double startTime) : properties_(properties) {
-    current_.start = startTime;
+FreeHeave::FreeHeave(const FreeHeaveProperties& properties) : properties_(properties) {
     current_.position = Vec2(0.0, properties.equilibrium + properties.initialDisplacement);
     current_.velocity = Vec2(0.0, properties.initialVelocity);
     previous_ = current_;

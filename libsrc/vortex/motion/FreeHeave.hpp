@@ -30,7 +30,7 @@ struct FreeHeaveProperties {
 
 class FreeHeave : public BodyMotion {
 public:
-    FreeHeave(const FreeHeaveProperties& properties, double startTime);
+    explicit FreeHeave(const FreeHeaveProperties& properties);  // at rest at t = 0 (a restart restores its segment)
 
     Vec2 position(double t) const override;
     Vec2 velocity(double t) const override;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "TutorialFluidParameters.hpp"
 #include "fluid/DeltaSphSolver.hpp"
 #include "particles/generation/ParticleGenerator.hpp"
 
@@ -21,16 +22,7 @@ inline op::FluidScene<2> tank(op::WallModel model) {
     scene.particles = std::move(gen.particles);
     scene.gravity = op::Vec2(0, -g);
     auto& p = scene.parameters;
-    p.rho0 = 1000;
-    p.c0 = 10 * std::sqrt(g * depth);
-    p.dx = dx;
-    p.kernel = "renormalisedGaussian";
-    p.h = 1.33 * dx;
-    p.supportRadius = 3 * p.h;
-    p.alpha = 0.02;
-    p.delta = 0.1;
-    p.eos.rho0 = p.rho0;
-    p.eos.c0 = p.c0;
+    p = tutorialFluidParameters(dx, 10 * std::sqrt(g * depth));
     p.wallModel = model;
     return scene;
 }

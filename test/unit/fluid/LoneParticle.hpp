@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "TutorialFluidParameters.hpp"
 #include "fluid/DeltaSphSolver.hpp"
 #include "fluid/functionObjects/WallPenetration.hpp"
 
@@ -36,16 +37,7 @@ inline LoneRun dropLoneParticle(const op::Vec2& start, bool sideWall, double rep
     for (int d = 0; d < 2; ++d) u0(ps.kindBegin(op::ParticleKind::fluid), d) = velocity[d];
     scene.gravity = op::Vec2(0, -g);
     auto& p = scene.parameters;
-    p.rho0 = 1000;
-    p.c0 = 10 * std::sqrt(g * 0.3);  // a 0.3 m deep tank's
-    p.dx = dx;
-    p.kernel = "renormalisedGaussian";
-    p.h = 1.33 * dx;
-    p.supportRadius = 3 * p.h;
-    p.alpha = 0.02;
-    p.delta = 0.1;
-    p.eos.rho0 = p.rho0;
-    p.eos.c0 = p.c0;
+    p = tutorialFluidParameters(dx, 10 * std::sqrt(g * 0.3));  // a 0.3 m deep tank's
     p.repulsionRange = repulsionRange * dx;
     p.repulsionStrength = p.c0 * p.c0;
     p.wallModel = model;

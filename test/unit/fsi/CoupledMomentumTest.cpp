@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../fluid/TutorialFluidParameters.hpp"
 #include "fsi/FsiSolver.hpp"
 #include "solid/constitutive/LinearElastic.hpp"
 
@@ -78,17 +79,7 @@ FsiSolver<Dim> waterOnBlock(const Vec<Dim>& gravity, int maxSubSteps = 10000) {
     fluid.particles.addField("velocity", FieldType::vector);
     for (std::size_t i = 0; i < fluid.particles.size(); ++i) fluid.particles.field("velocity")(i, 0) = speed;
     fluid.gravity = gravity;
-    auto& p = fluid.parameters;
-    p.rho0 = 1000;
-    p.c0 = 20;
-    p.dx = dx;
-    p.kernel = "renormalisedGaussian";
-    p.h = 1.33 * dx;
-    p.supportRadius = 3 * p.h;
-    p.alpha = 0.02;
-    p.delta = 0.1;
-    p.eos.rho0 = p.rho0;
-    p.eos.c0 = p.c0;
+    fluid.parameters = tutorialFluidParameters(dx, 20);
     CouplingSettings coupling;
     coupling.wettedBodies = {"solid"};
     coupling.maxSubSteps = maxSubSteps;
