@@ -8,7 +8,8 @@
 //   constraintForce: on clamped and prescribed particles, the force the rest of the body exerts on them
 //                    (m_i times the acceleration the momentum equation gives before the constraint overrides it)
 //   externalForce:   optional, a load on each particle [N per particle; N/m in 2D] held between setExternalForce
-//                    calls (fsiCoupled puts the fluid's force on the wetted particles there)
+//                    calls (fsiCoupled puts the fluid's force on the wetted particles there; sphSolidFoam's
+//                    panelLoads set it at each force evaluation)
 //   int fields: material (index into materials), constraint (-1 free, 0 clamped, k > 0 prescribed velocity k-1),
 //               body (index into bodyNames), mooringLine (with moorings: the line holding the particle, -1 none)
 #include <memory>
@@ -18,6 +19,7 @@
 #include "core/Vector.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/neighbours/PeriodicBox.hpp"
+#include "solid/PanelPressureLoad.hpp"
 #include "solid/SolidMooring.hpp"
 #include "solid/constitutive/ConstitutiveModel.hpp"
 
@@ -103,6 +105,7 @@ struct SolidScene {
     SolidEnergyTotals energy;
     Vec<Dim> gravity = Vec<Dim>::Zero();  // on every free particle (fsiCoupled: constant/g; sphSolidFoam: none)
     std::vector<SolidMooring<Dim>> moorings;  // SolidMooring.hpp
+    std::vector<PanelPressureLoad> panelLoads;  // 2D only: loads { } of constant/solidProperties
 
     bool anyPlastic() const {
         for (const auto& m : materials)

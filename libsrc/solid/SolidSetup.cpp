@@ -156,6 +156,7 @@ void readSolidSchemes(const Dictionary& sc, double dx, SolidNumerics& nm) {
 
 SolidCaseDictionaries SolidCaseDictionaries::read(const std::filesystem::path& caseDir, const std::string& schemes) {
     SolidCaseDictionaries d;
+    d.caseDir = caseDir;
     const auto info = caseDir / "constant" / "particles" / "particleInfo";
     if (!std::filesystem::is_regular_file(info))
         throw InputError("cannot find " + info.string() + ": run genParticles first");
@@ -263,6 +264,14 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
             for (std::size_t b = 0; b < a; ++b)
                 if (scene.symmetryPlanes[a].axis == scene.symmetryPlanes[b].axis)
                     planes->fail("two symmetry planes with the same normal");
+    }
+    if (const Dictionary* loads = sp.subDictPtr("loads")) {
+        if constexpr (Dim != 2) loads->fail("loads are 2D (a panelPressure record is vortexPlate's plane)");
+        for (const auto& e : loads->entries()) {
+            if (!e.isDict()) loads->failAt(e.keyword(), "each load is a dictionary { type panelPressure; file ...; }");
+            loads->markUsed(e.keyword());
+            scene.panelLoads.emplace_back(e.keyword(), e.dict(), dicts.caseDir, scene.regionNames);
+        }
     }
     scene.moorings = readSolidMoorings<Dim>(sp, gravity);
     if (!scene.moorings.empty() && !scene.symmetryPlanes.empty())

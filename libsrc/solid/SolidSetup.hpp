@@ -10,6 +10,7 @@
 //                                     symmetryPlanes { <name> { normal x | y | z; position; } }
 //                                     moorings { <name> { type linearSpring | catenary; ...; radius; } }
 //                                                (SolidMooring.hpp; catenary lines need gravity)
+//                                     loads { <name> { type panelPressure; file ...; } }   (2D; PanelPressureLoad.hpp)
 //   system/sphSchemes                 the solid's schemes: solidSchemesKeys() below
 #include <filesystem>
 #include <string>
@@ -22,6 +23,7 @@ namespace op {
 
 struct SolidCaseDictionaries {
     Dictionary particleInfo, solidProperties, sphSchemes;
+    std::filesystem::path caseDir;  // resolves the files the dictionaries name
     // The schemes are system/<schemes>: sphSchemes for sphSolidFoam, solidSchemes beside the fluid's in fsiCoupled.
     static SolidCaseDictionaries read(const std::filesystem::path& caseDir, const std::string& schemes = "sphSchemes");
     void checkUnused() const;

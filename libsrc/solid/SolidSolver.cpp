@@ -46,6 +46,10 @@ SolidSolver<Dim>::SolidSolver(SolidScene<Dim> scene, bool restart)
     // The lines' state at the start: a restart's first half kick uses the written acceleration, which has their
     // force in it, and its work needs that force.
     evaluateSolidMoorings(scene_.moorings, scene_.particles);
+    if constexpr (Dim == 2)
+        for (auto& load : scene_.panelLoads) load.attach(scene_.particles, scene_.numerics.dx);
+    if (!scene_.panelLoads.empty() && !scene_.particles.findField("externalForce"))
+        scene_.particles.addField("externalForce", FieldType::vector);
     if (scene_.contact.enabled && scene_.contact.distance + skin_ > cells_.searchRadius())
         throw InputError("the contact distance " + std::to_string(scene_.contact.distance) +
                          " m exceeds the kernel support");
@@ -554,6 +558,19 @@ void SolidSolver<Dim>::addLoads() {
     }
 }
 
+// The recorded loads at time t, in externalForce before the force evaluation that adds it.
+template <int Dim>
+void SolidSolver<Dim>::applyPanelLoads(double t) {
+    if constexpr (Dim == 2) {
+        if (scene_.panelLoads.empty()) return;
+        Field& load = scene_.particles.field("externalForce");
+        for (auto& c : load.comp) std::fill(c.begin(), c.end(), 0.0);
+        for (const auto& l : scene_.panelLoads) l.addTo(t, scene_.particles);
+    } else {
+        (void)t;
+    }
+}
+
 template <int Dim>
 void SolidSolver<Dim>::setExternalForce(std::size_t i, const Vec<Dim>& force) {
     auto& p = scene_.particles;
@@ -753,6 +770,7 @@ void SolidSolver<Dim>::step(double dt, double t) {
                 // The seed: every rate from the state at t, then rho, u, sigma and x advanced together.
                 applyConstraints(t);
                 computeVelocityGradient<K, Periodic>();
+                applyPanelLoads(t);
                 computeAcceleration<K, Periodic>();
                 accumulateWork(0.5 * dt);
                 updateStressAndDensity(dt);
@@ -766,6 +784,7 @@ void SolidSolver<Dim>::step(double dt, double t) {
                 if (!accelerationValid_) {
                     applyConstraints(t);
                     computeVelocityGradient<K, Periodic>();  // the kernel gradients and Bonet-Lok's correction
+                    applyPanelLoads(t);
                     computeAcceleration<K, Periodic>();
                 }
                 kick(0.5 * dt);
@@ -775,6 +794,7 @@ void SolidSolver<Dim>::step(double dt, double t) {
                 rebuildIfMoved();
                 computeVelocityGradient<K, Periodic>();
                 updateStressAndDensity(dt);
+                applyPanelLoads(t + dt);
                 computeAcceleration<K, Periodic>();
                 accumulateWork(0.5 * dt);
                 kick(0.5 * dt);
@@ -827,6 +847,7 @@ void SolidSolver<Dim>::describe(std::ostream& os) const {
         for (const auto& plane : scene_.symmetryPlanes) os << " " << char('x' + plane.axis) << " = " << plane.position;
         os << " m; " << mirrorNbr_.size() << " pairs with images\n";
     }
+    for (const auto& load : scene_.panelLoads) load.describe(os);
     if (!scene_.moorings.empty()) {
         const auto& line = scene_.particles.intField("mooringLine").values;
         os << "  mooring lines:";

@@ -65,6 +65,7 @@ private:
     template <bool Periodic>
     void addContactForces();
     void addLoads();
+    void applyPanelLoads(double t);
     void accumulateWork(double weight);
     void updateStressAndDensity(double dt);
     void applyConstraints(double t);

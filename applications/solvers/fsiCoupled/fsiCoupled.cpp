@@ -35,6 +35,9 @@ int solve(const op::CommandLine& cmd, double dx) {
                                 " is for deltaSphFluid");
     const auto solidDicts = op::SolidCaseDictionaries::read(caseDir, "solidSchemes");
     op::SolidCaseSetup<Dim> solidSetup = op::readSolidCase<Dim>(solidDicts, fluidScene.gravity);
+    if (!solidSetup.scene.panelLoads.empty())
+        solidDicts.solidProperties.failAt("loads", "fsiCoupled loads the structure with its own fluid; a recorded "
+                                                   "panelPressure load is for sphSolidFoam");
     const auto couplingFile = caseDir / "constant" / "couplingProperties";
     if (!std::filesystem::is_regular_file(couplingFile))
         throw op::InputError("cannot find " + couplingFile.string() + " (wettedBodies, subSteps, solidCourant)");

@@ -331,11 +331,14 @@ Vec2 VortexFlow::pressureForce(double t) const {
 void VortexFlow::updateBernoulliForce(double t, const BoundaryState& b, const std::vector<Vec2>& blobVelocity) {
     if (!parameters_.pressureForce || motion_->angle(t) != 0.0 || motion_->angularVelocity(t) != 0.0) {
         bernoulliSamples_ = 0;
+        bernoulliPanel_.resize(0);
         return;
     }
-    const Vec2 F = bernoulliPressure(solver_, motion_->position(t), motion_->velocity(t), motion_->acceleration(t),
-                                     b.slip, blobs_, blobVelocity, parameters_.rho)
-                       .force;
+    BodyPressure pressure = bernoulliPressure(solver_, motion_->position(t), motion_->velocity(t),
+                                              motion_->acceleration(t), b.slip, blobs_, blobVelocity, parameters_.rho);
+    const Vec2 F = pressure.force;
+    bernoulliPanel_ = parameters_.rho * pressure.kinematic;
+    bernoulliPanelTime_ = t;
     // the impulse force belongs to the middle of the last step: so does the mean of this one at its two ends
     bernoulliForce_ = 0.5 * (bernoulliAtStart_ + F);
     bernoulliAtStart_ = F;

@@ -147,6 +147,10 @@ public:
     // ends of the last step), beside the impulse force; hasBernoulliForce() says whether there is one.
     bool hasBernoulliForce() const { return bernoulliSamples_ >= 2; }
     Vec2 bernoulliForce() const { return bernoulliForce_; }
+    // The pressure p [Pa] on each panel of the contour (up to a constant) from the last pressure integration, at
+    // bernoulliPressureTime() (an instant, not a step's mean); empty before the first one or without it.
+    const Eigen::VectorXd& bernoulliPanelPressure() const { return bernoulliPanel_; }
+    double bernoulliPressureTime() const { return bernoulliPanelTime_; }
 
 private:
     struct Impulse {
@@ -202,6 +206,8 @@ private:
     double moment_ = 0.0, angularImpulse_ = 0.0;
     Vec2 bernoulliForce_ = Vec2::Zero(), bernoulliAtStart_ = Vec2::Zero();
     int bernoulliSamples_ = 0;
+    Eigen::VectorXd bernoulliPanel_;  // rho times BodyPressure::kinematic, at bernoulliPanelTime_
+    double bernoulliPanelTime_ = 0.0;
 };
 
 }  // namespace op::vortex
