@@ -68,6 +68,21 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
     if (ps.count(ParticleKind::solid) + ps.count(ParticleKind::rigid) > 0)
         throw InputError("deltaSphFluid handles fluid and wall particles; solid and rigid kinds need another solver");
     const bool hadMass = ps.findField("mass") != nullptr;
+    // A start density the region gave (genParticlesDict's fields { density ...; }) would be overwritten by the
+    // hydrostatic start without a word: one of the two must go.
+    if (!restart && numerics_.hydrostaticInit)
+        if (const Field* given = ps.findField("density"))
+            for (std::size_t i = ps.kindBegin(ParticleKind::fluid); i < ps.kindEnd(ParticleKind::fluid); ++i)
+                if ((*given)(i) != 0) {
+                    std::ostringstream value;
+                    value << (*given)(i) << " kg/m^3 at particle " << ps.ids()[i];
+                    throw InputError(
+                        "constant/fluidProperties: initialisation/type hydrostatic sets each fluid particle's density "
+                        "from its depth, but the start folder's fluid particles carry a density (" +
+                        value.str() +
+                        ": genParticlesDict's region fields { density ...; }): give one or the other "
+                        "(initialisation { type none; } keeps the given density)");
+                }
     bindFields();
     const FluidParameters& par = scene_.parameters;
 

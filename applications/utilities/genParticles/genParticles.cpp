@@ -16,11 +16,23 @@
 
 namespace {
 
-std::vector<std::array<double, 3>> loadVtkPoints(const std::filesystem::path& file) {
-    op::ParticleSet<3> set;
+// A VTK point set: its points, and each point array as a column genParticles checks against the region's kind.
+// (read as the case's dimension: a 2D case's own .vtp files are 2D)
+template <int Dim>
+op::PointSet loadVtkPoints(const std::filesystem::path& file) {
+    op::ParticleSet<Dim> set;
     op::readVtp(file, set);
-    std::vector<std::array<double, 3>> points(set.size());
-    for (std::size_t i = 0; i < set.size(); ++i) points[i] = {set.x(0)[i], set.x(1)[i], set.x(2)[i]};
+    op::PointSet points;
+    points.positions.resize(set.size());
+    for (std::size_t i = 0; i < set.size(); ++i)
+        points.positions[i] = {set.x(0)[i], set.x(1)[i], Dim == 3 ? set.x(Dim - 1)[i] : 0.0};
+    for (const auto& f : set.fields()) {
+        if (f.name == "position") continue;
+        op::PointSet::Column c{f.name, f.nComp(), {}};
+        for (std::size_t i = 0; i < set.size(); ++i)
+            for (int k = 0; k < f.nComp(); ++k) c.values.push_back(f(i, k));
+        points.fields.push_back(std::move(c));
+    }
     return points;
 }
 
@@ -53,7 +65,7 @@ void report(const op::GeneratedParticles<Dim>& g) {
 
 template <int Dim>
 int generate(const op::CommandLine& cmd, const op::Dictionary& dict, op::VtpFormat format) {
-    const auto g = op::generateParticles<Dim>(dict, cmd.caseDir(), loadVtkPoints);
+    const auto g = op::generateParticles<Dim>(dict, cmd.caseDir(), loadVtkPoints<Dim>);
     dict.checkUnused({"FoamFile"});
     report(g);
     if (cmd.dryRun()) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -43,32 +44,72 @@ GeneratorSettings readGeneratorSettings(const Dictionary& dict) {
     return s;
 }
 
-std::vector<std::array<double, 3>> loadCsvPoints(const std::filesystem::path& file) {
+PointSet loadCsvPoints(const std::filesystem::path& file) {
     std::ifstream in(file);
     if (!in) throw InputError("cannot open point file " + file.string());
-    std::vector<std::array<double, 3>> points;
+    PointSet set;
+    std::vector<std::string> header;  // the columns' names, when the first line names them
     std::string line;
     int lineNo = 0;
+    auto fail = [&](const std::string& why) {
+        throw InputError(file.string() + ", line " + std::to_string(lineNo) + ": " + why);
+    };
     while (std::getline(in, line)) {
         ++lineNo;
         for (char& c : line)
             if (c == ',' || c == ';' || c == '\t') c = ' ';
         std::istringstream is(line);
-        std::string first;
-        if (!(is >> first) || first[0] == '#') continue;
-        std::array<double, 3> p{0, 0, 0};
-        std::istringstream row(line);
-        int n = 0;
-        double v;
-        while (n < 3 && row >> v) p[n++] = v;
-        if (n < 2) {
-            if (points.empty() && lineNo == 1) continue;  // a header line
-            throw InputError(file.string() + ", line " + std::to_string(lineNo) + ": expected x y [z], found '" + line +
-                             "'");
+        std::vector<std::string> words;
+        for (std::string w; is >> w;) words.push_back(w);
+        if (words.empty() || words[0][0] == '#') continue;
+        std::vector<double> row;
+        for (const std::string& w : words) {
+            char* end = nullptr;
+            const double v = std::strtod(w.c_str(), &end);
+            if (end == w.c_str() || *end != '\0') break;
+            row.push_back(v);
         }
-        points.push_back(p);
+        if (row.size() < words.size()) {
+            if (set.positions.empty() && header.empty() && row.empty()) {  // a header line: the columns' names
+                header = words;
+                if (header.size() < 2 || header[0] != "x" || header[1] != "y")
+                    fail("a header line must begin with x y [z], then name each field's columns");
+                continue;
+            }
+            fail("expected numbers, found '" + line + "'");
+        }
+        if (header.empty()) {
+            if (row.size() < 2 || row.size() > 3)
+                fail("expected x y [z], found " + std::to_string(row.size()) +
+                     " numbers; more columns are read as fields when a header line names them (x y z velocity_x "
+                     "velocity_y velocity_z density)");
+            set.positions.push_back({row[0], row[1], row.size() > 2 ? row[2] : 0.0});
+            continue;
+        }
+        if (row.size() != header.size())
+            fail("the header names " + std::to_string(header.size()) + " columns, the line holds " +
+                 std::to_string(row.size()));
+        const bool hasZ = header.size() > 2 && header[2] == "z";
+        set.positions.push_back({row[0], row[1], hasZ ? row[2] : 0.0});
+        // the field columns: <name> a scalar, <name>_x <name>_y [<name>_z] a vector, in this order
+        std::size_t k = hasZ ? 3 : 2, f = 0;
+        while (k < header.size()) {
+            std::string name = header[k];
+            int components = 1;
+            if (name.size() > 2 && name.substr(name.size() - 2) == "_x") {
+                name = name.substr(0, name.size() - 2);
+                components = 0;
+                for (const char* axis : {"_x", "_y", "_z"})
+                    if (k + components < header.size() && header[k + components] == name + axis) ++components;
+                if (components < 2) fail("column '" + header[k] + "' needs '" + name + "_y' after it (a vector)");
+            }
+            if (set.positions.size() == 1) set.fields.push_back({name, components, {}});
+            for (int c = 0; c < components; ++c) set.fields[f].values.push_back(row[k + c]);
+            k += components;
+            ++f;
+        }
     }
-    return points;
+    return set;
 }
 
 namespace {
@@ -126,6 +167,49 @@ std::vector<InitialValue<Dim>> readInitialValues(const Dictionary* fields, Parti
     return result;
 }
 
+// The imported set's columns as fields of the region's kind: each a field a solver reads at the start (the names
+// readInitialValues accepts), a scalar or a vector of Dim components (a 2D VTK vector's zero z dropped), and not
+// also given in the region's fields { }.
+template <int Dim>
+std::vector<PointSet::Column> pointFieldValues(const PointSet& set, ParticleKind kind,
+                                               const std::filesystem::path& file, const Dictionary& region,
+                                               const std::vector<InitialValue<Dim>>& given) {
+    const std::vector<std::string> valid = initialFieldNames(kind);
+    std::vector<PointSet::Column> result;
+    for (const PointSet::Column& column : set.fields) {
+        if (std::find(valid.begin(), valid.end(), column.name) == valid.end()) {
+            std::string list;
+            for (const std::string& n : valid) list += (list.empty() ? "" : " ") + n;
+            const std::string near = nearestMatch(column.name, valid);
+            region.failAt("file",
+                          file.string() + " carries '" + column.name + "', which no solver reads at the start of " +
+                              kindName(kind) + " particles (valid: " + (list.empty() ? "none" : list) + ")" +
+                              (near.empty() ? "" : "; did you mean '" + near + "'?") + "; remove the column or array");
+        }
+        for (const auto& v : given)
+            if (v.name == column.name)
+                region.failAt("fields", "'" + column.name + "' is given both here and in " + file.string());
+        PointSet::Column c = column;
+        if (Dim == 2 && c.components == 3) {  // a VTK vector in the plane: its z must be zero
+            for (std::size_t i = 0; i < set.positions.size(); ++i)
+                if (c.values[3 * i + 2] != 0)
+                    region.failAt("file", file.string() + ": '" + c.name + "' has a z component in a 2D case");
+            std::vector<double> planar;
+            for (std::size_t i = 0; i < set.positions.size(); ++i)
+                planar.insert(planar.end(), {c.values[3 * i], c.values[3 * i + 1]});
+            c.values = std::move(planar);
+            c.components = 2;
+        }
+        if (c.components != 1 && c.components != Dim)
+            region.failAt("file", file.string() + ": '" + c.name + "' has " + std::to_string(c.components) +
+                                      " components; a scalar or a vector of " + std::to_string(Dim) + " expected");
+        if (c.values.size() != set.positions.size() * static_cast<std::size_t>(c.components))
+            region.failAt("file", file.string() + ": '" + c.name + "' does not have one value per point");
+        result.push_back(std::move(c));
+    }
+    return result;
+}
+
 std::uint64_t latticeKey(const long* idx, int dim) {
     std::uint64_t key = 0;
     for (int d = 0; d < dim; ++d) key = (key << 21) | (static_cast<std::uint64_t>(idx[d] + (1 << 20)) & 0x1FFFFF);
@@ -157,6 +241,7 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
     struct Pending {
         std::size_t begin, end;
         std::vector<InitialValue<Dim>> values;
+        std::vector<PointSet::Column> pointValues;  // per point of an imported set, Dim components for a vector
     };
     std::vector<Pending> pending;
 
@@ -187,18 +272,19 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
             if (file.is_relative()) file = caseDir / file;
             if (!std::filesystem::is_regular_file(file)) rd.failAt("file", "no such point file: " + file.string());
             const std::string ext = file.extension().string();
-            std::vector<std::array<double, 3>> pts;
+            PointSet pts;
             if (ext == ".vtp" || ext == ".vtk" || ext == ".vtu") {
                 if (!vtkLoader) rd.failAt("file", "reading VTK point sets is not available here");
                 pts = vtkLoader(file);
             } else {
                 pts = loadCsvPoints(file);
             }
-            for (const auto& q : pts) {
+            for (const auto& q : pts.positions) {
                 Vec<Dim> r;
                 for (int d = 0; d < Dim; ++d) r[d] = q[d];
                 add(r);
             }
+            p.pointValues = pointFieldValues<Dim>(pts, info.kind, file, rd, p.values);
         } else {
             auto shape = makeShape<Dim>(rd, ctx);
             Vec<Dim> lo, hi;
@@ -273,12 +359,19 @@ GeneratedParticles<Dim> generateParticles(const Dictionary& dict, const std::fil
     ps.addIntField("region").values = regionOf;
     ps.updateKindOffsets();
     ps.addField("volume", FieldType::scalar, cellVolume);
-    for (const auto& p : pending)
+    for (const auto& p : pending) {
         for (const auto& v : p.values) {
             Field& f = ps.addField(v.name, v.type);
             for (int c = 0; c < f.nComp(); ++c)
                 for (std::size_t i = p.begin; i < p.end; ++i) f.comp[c][i] = v.values[c];
         }
+        for (const auto& v : p.pointValues) {
+            Field& f = ps.addField(v.name, v.components == 1 ? FieldType::scalar : FieldType::vector);
+            for (int c = 0; c < f.nComp(); ++c)
+                for (std::size_t i = p.begin; i < p.end; ++i)
+                    f.comp[c][i] = v.values[(i - p.begin) * static_cast<std::size_t>(v.components) + c];
+        }
+    }
     ps.sortByKind();
     return g;
 }

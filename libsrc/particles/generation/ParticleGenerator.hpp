@@ -12,7 +12,8 @@
 //       walls { type tank; kind wall; min (0 0); max (4 3); openTop yes; }
 //       water { type box;  kind fluid; material water; min (0 0); max (1 2); fields { velocity (0 0); } }
 //   }
-// A lattice point belongs to the first region that contains it. `type points; file "x.csv";` imports a point set.
+// A lattice point belongs to the first region that contains it. `type points; file "x.csv";` imports a point set
+// (CSV or VTK), with its named columns or point arrays as the particles' start fields (PointSet below).
 #include <array>
 #include <filesystem>
 #include <functional>
@@ -58,9 +59,21 @@ struct GeneratedParticles {
     GeneratorSettings settings;
 };
 
-// Reads the points of a file (x y [z] per point); CSV is built in, other formats (VTK) come from the caller.
-using PointLoader = std::function<std::vector<std::array<double, 3>>(const std::filesystem::path&)>;
-std::vector<std::array<double, 3>> loadCsvPoints(const std::filesystem::path& file);
+// The points of a file and the per-point values it carries: a CSV file's columns after x y [z], named by a header
+// line (`x,y,velocity_x,velocity_y,density`: <field>_x, _y [, _z] make a vector), or a VTK file's point arrays.
+// genParticles sets each as the field of that name (a region's `fields { }` names the valid ones for its kind).
+struct PointSet {
+    struct Column {
+        std::string name;
+        int components = 1;
+        std::vector<double> values;  // point by point: values[i * components + c]
+    };
+    std::vector<std::array<double, 3>> positions;
+    std::vector<Column> fields;
+};
+// CSV is built in, other formats (VTK) come from the caller.
+using PointLoader = std::function<PointSet(const std::filesystem::path&)>;
+PointSet loadCsvPoints(const std::filesystem::path& file);
 
 // caseDir resolves relative file names of imported point sets; vtkLoader reads .vtp/.vtk point sets.
 template <int Dim>

@@ -165,3 +165,15 @@ TEST_CASE("particle shifting follows the particles through re-sorts of a collaps
     CHECK(plain > 0);
     CHECK(std::abs(shifted - plain) < 0.05 * plain);  // shifting redistributes particles, not the bulk flow
 }
+
+TEST_CASE("a hydrostatic start refuses a density the regions gave, which it would overwrite", "[deltaSph][input]") {
+    op::FluidNumerics num;
+    num.hydrostaticInit = true;
+    num.freeSurfaceLevel = 0.5;
+    op::FluidScene<2> scene = tank(0.05, op::DensityDiffusion::fourtakas, "wendlandC2", 2.0);
+    scene.particles.addField("density", op::FieldType::scalar, 1000.0);  // genParticlesDict fields { density 1000; }
+    CHECK_THROWS_WITH((op::DeltaSphSolver<2>(std::move(scene), num, false)),
+                      Catch::Contains("initialisation/type hydrostatic") && Catch::Contains("give one or the other"));
+    // without the regions' density the same start runs
+    CHECK_NOTHROW(op::DeltaSphSolver<2>(tank(0.05, op::DensityDiffusion::fourtakas, "wendlandC2", 2.0), num, false));
+}
