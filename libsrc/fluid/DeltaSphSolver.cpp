@@ -179,6 +179,26 @@ void DeltaSphSolver<Dim>::placeBoundaries(double time) {
 template <int Dim>
 void DeltaSphSolver<Dim>::bindFields() {
     f_ = FluidFields<Dim>::bind(scene_.particles);
+    f_.power = &power_;
+}
+
+template <int Dim>
+double DeltaSphSolver<Dim>::kineticEnergy() const {
+    const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
+    double k = 0;
+#pragma omp parallel for schedule(static) reduction(+ : k)
+    for (std::ptrdiff_t i = b; i < e; ++i)
+        for (int d = 0; d < Dim; ++d) k += 0.5 * f_.m[i] * f_.u[d][i] * f_.u[d][i];
+    return k;
+}
+
+template <int Dim>
+void DeltaSphSolver<Dim>::accumulatePower(double dt) {
+    FluidEnergyTotals& e = scene_.energy;
+    e.wall += dt * power_.wall;
+    e.structure += dt * power_.structure;
+    e.viscous += dt * power_.viscous;
+    e.diffusion += dt * power_.diffusion;
 }
 
 template <int Dim>
@@ -331,7 +351,11 @@ void DeltaSphSolver<Dim>::step(double dt, double time) {
     else
         stepSymplectic(dt, time);
     if (numerics_.shifting.enabled) shift(dt);
-    if (!numerics_.damping.empty()) applyDamping(f_, numerics_.damping, dt);
+    if (!numerics_.damping.empty()) {
+        const double before = kineticEnergy();
+        applyDamping(f_, numerics_.damping, dt);
+        scene_.energy.damping += kineticEnergy() - before;
+    }
     if (motion_.hasState()) motion_.absorb(scene_, time);
     checkState(time);
     bodies_.report(scene_.bodies);
@@ -341,6 +365,7 @@ void DeltaSphSolver<Dim>::step(double dt, double time) {
 // and not stable for undamped modes; kept to reproduce the seed.
 template <int Dim>
 void DeltaSphSolver<Dim>::stepForwardEuler(double dt, double time) {
+    accumulatePower(dt);  // the step runs on the rates of its start
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
     double umax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : umax2)
@@ -393,6 +418,7 @@ void DeltaSphSolver<Dim>::stepSymplectic(double dt, double time) {
     displacementSinceSort_ += 0.5 * std::max(std::sqrt(umax2), boundarySpeed(dt)) * dt;
     if (displacementSinceSort_ > 0.5 * cells_.skin()) sortCarrying();
     evaluateRates();
+    accumulatePower(dt);  // the corrector runs on the midpoint's rates over the whole step
     umax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : umax2)
     for (std::ptrdiff_t i = b; i < e; ++i) {
@@ -425,6 +451,7 @@ void DeltaSphSolver<Dim>::stepVerlet(double dt, double time) {
     rho0_.resize(n);
     const bool euler = verletStep_ == 0;
     const double span = euler ? dt : previousDeltaT_ + dt;
+    accumulatePower(dt);  // the rates of the step's start, over its length
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
     double umax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : umax2)
@@ -461,9 +488,14 @@ void DeltaSphSolver<Dim>::shift(double dt) {
             particleShifts<Dim, decltype(kernel)>(f_, cells_, scene_.parameters, numerics_.shifting, dt, umax, shift_);
     });
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f_.fluidBegin), e = static_cast<std::ptrdiff_t>(f_.fluidEnd);
-#pragma omp parallel for schedule(static)
+    double work = 0;  // the potential energy the shifts give: - sum m g . dx
+#pragma omp parallel for schedule(static) reduction(+ : work)
     for (std::ptrdiff_t i = b; i < e; ++i)
-        for (int d = 0; d < Dim; ++d) f_.x[d][i] += shift_[d][i];
+        for (int d = 0; d < Dim; ++d) {
+            f_.x[d][i] += shift_[d][i];
+            work -= f_.m[i] * scene_.gravity[d] * shift_[d][i];
+        }
+    scene_.energy.shifting += work;
     moved(largest);
 }
 

@@ -50,6 +50,8 @@ public:
     void placeStructure(double time) { structure_.place(f_, scene_.particles, time); }
 
     StepStatistics statistics(double dt) const;
+    // fsiCoupled: the structure's energies, for the fluid's energyBudget (FluidScene.hpp).
+    void setStructureEnergy(std::function<StructureEnergy()> energy) { scene_.structureEnergy = std::move(energy); }
     const FluidScene<Dim>& scene() const { return scene_; }
     // State beyond the particles that a restart needs, as <time>/uniform/<name> files: the floating bodies' and the
     // absorbing paddles'.
@@ -109,6 +111,9 @@ private:
     FloatingBodies<Dim> bodies_;
     StructureWalls<Dim> structure_;
     double displacementSinceSort_ = 0;
+    FluidPower power_;  // from the last rate evaluation (FluidScene.hpp)
+    void accumulatePower(double dt);  // adds power_ over dt to scene_.energy
+    double kineticEnergy() const;     // of the fluid particles
     std::array<double, 3> domainMin_{}, domainMax_{};
 };
 

@@ -17,6 +17,8 @@ struct FluidFields {
     double* V = nullptr;  // the particle's initial volume (walls keep it)
     double* drho = nullptr;
     const double* Vc = nullptr;  // current volume: m / rho for fluid, the fixed volume for walls (scratch, per step)
+    FluidPower* power = nullptr;  // where the rates put the energy exchanges (FluidScene.hpp); none: not computed
+    const std::int64_t* structurePartner = nullptr;  // int field solidPartner: >= 0 on a structure's images
 
     // Adds the fields a fluid run needs (zero-filled if absent) and binds to them.
     static FluidFields bind(ParticleSet<Dim>& ps) {
@@ -38,6 +40,7 @@ struct FluidFields {
         f.m = ps.field("mass").data();
         f.V = ps.field("volume").data();
         f.drho = ps.field("densityRate").data();
+        if (const IntField* partner = ps.findIntField("solidPartner")) f.structurePartner = partner->values.data();
         return f;
     }
 };

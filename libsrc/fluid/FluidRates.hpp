@@ -47,7 +47,11 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
     const double *p = f.p, *rho = f.rho, *Vc = f.Vc;
     std::array<double, Dim> g;
     for (int d = 0; d < Dim; ++d) g[d] = gravity[d];
-#pragma omp parallel for schedule(static)
+    // the energy exchanges (FluidScene.hpp's FluidPower): a few operations per particle and wall pair
+    const bool tracked = f.power != nullptr;
+    const std::int64_t* partner = f.structurePartner;
+    double powerWall = 0, powerStructure = 0, powerViscous = 0, powerDiffusion = 0;
+#pragma omp parallel for schedule(static) reduction(+ : powerWall, powerStructure, powerViscous, powerDiffusion)
     for (std::ptrdiff_t ii = b; ii < e; ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         const double rhoi = f.rho[i], pi = f.p[i];
@@ -123,19 +127,41 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
             });
         // Wall neighbours: dummy particles with the extrapolated pressure.
         Vec<Dim> wallTerm = Vec<Dim>::Zero();
+        const double mi = f.m[i], Vi = f.Vc[i];
         cells.forEachNeighbour(i, ParticleKind::wall, [&](std::size_t j, const Vec<Dim>& rij, double r2) {
             const double F = Kernel::gradFactor(std::sqrt(r2), h);
             double uDotR = 0;
             for (int d = 0; d < Dim; ++d) uDotR += (f.u[d][j] - ui[d]) * rij[d];
             divTerm += uDotR * F * f.Vc[j];
-            wallTerm += wallPairAcceleration(f, vc, i, j, rij, r2, F);
+            Vec<Dim> viscousPart;
+            const Vec<Dim> aij = wallPairAcceleration(f, vc, i, j, rij, r2, F, tracked ? &viscousPart : nullptr);
+            wallTerm += aij;
+            if (tracked) {
+                // a structure's image: all of it is the interface's; a wall's no-slip shear is viscous
+                const bool image = partner && partner[j] >= 0;
+                double work = -Vi * pi * uDotR * F * f.Vc[j], shear = 0;
+                for (int d = 0; d < Dim; ++d) work += mi * ui[d] * aij[d], shear += mi * ui[d] * viscousPart[d];
+                if (image) {
+                    powerStructure += work;
+                } else {
+                    powerWall += work - shear;
+                    powerViscous += shear;
+                }
+            }
         });
 
         f.drho[i] = -rhoi * divTerm + diffCoeff * diffusion;
         const double viscFactor = Viscosity == ViscosityModel::laminar ? viscCoeff : viscCoeff / rhoi;
         const Vec<Dim> acc = gravity - pressureTerm / rhoi + viscFactor * viscousTerm + wallTerm;
         for (int d = 0; d < Dim; ++d) f.a[d][i] = acc[d];
+        if (tracked) {
+            double uv = 0;
+            for (int d = 0; d < Dim; ++d) uv += ui[d] * viscousTerm[d];
+            powerViscous += mi * viscFactor * uv;
+            powerDiffusion += Vi * pi / rhoi * diffCoeff * diffusion;
+        }
     }
+    if (tracked) *f.power = {powerWall, powerStructure, powerViscous, powerDiffusion};
 }
 
 }  // namespace op

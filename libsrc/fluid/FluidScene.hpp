@@ -6,6 +6,7 @@
 //   fluid and wall: position, velocity, density, pressure, mass, volume
 //   fluid:          acceleration, densityRate (the last evaluated rates; written so a restart is exact)
 //   wall:           wallVelocity (the velocity the fluid sees: prescribed, or the no-slip mirror), wallAcceleration
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,12 +49,39 @@ struct FluidParameters {
     EquationOfState eos;
 };
 
+// The fluid's energy exchanges, as rates from the last rate evaluation and their time integrals over the run (the
+// fluid's energyBudget function object, functionObjects/EnergyBudget.hpp, closes them against the kinetic,
+// potential and compressible energy). Per fluid particle i, from the discrete rates:
+//   wall       sum over wall (and body) particles k of  m_i u_i . a_ik - V_i p_i V_k F_ik (u_k - u_i) . r_ik:  the
+//              pair's momentum term (pressure, repulsion) and its continuity term's compressible work; for a wall
+//              at rest it vanishes only on average (Adami's wall particles store no energy: what their pressure
+//              does to the fluid on approach it need not give back on parting)
+//   structure  the same, with the no-slip shear, over the images of a deforming structure (fsiCoupled)
+//   viscous    m_i u_i . (the fluid pairs' viscous term and the walls' no-slip shear)   (dissipation: negative)
+//   diffusion  m_i p_i / rho_i^2 delta h c0 D_i                     (the density diffusion's compressible work)
+//   damping    the kinetic energy the damping zones took, shifting the potential energy the shifts gave
+// The fluid pairs' pressure and continuity terms exchange kinetic and compressible energy exactly (they cancel).
+struct FluidPower {
+    double wall = 0, structure = 0, viscous = 0, diffusion = 0;
+};
+struct FluidEnergyTotals {
+    double wall = 0, structure = 0, viscous = 0, diffusion = 0, damping = 0, shifting = 0;
+};
+// fsiCoupled: the structure's side of the coupled budget now (the solid's energyBudget terms: its kinetic and
+// elastic energy, the time integrals of its plastic, viscous and contact losses, of the work done on it, and of
+// that work's share from the fluid's force), for the fluid's energyBudget.
+struct StructureEnergy {
+    double kinetic = 0, elastic = 0, plastic = 0, viscous = 0, contact = 0, external = 0, fluidLoad = 0;
+};
+
 template <int Dim>
 struct FluidScene {
     ParticleSet<Dim> particles;
     FluidParameters parameters;
     Vec<Dim> gravity = Vec<Dim>::Zero();
     std::vector<FloatingBodyReport<Dim>> bodies;  // the floating bodies' state after the last step
+    FluidEnergyTotals energy;                      // since the solver's start (FluidPower above)
+    std::function<StructureEnergy()> structureEnergy;  // fsiCoupled's; empty in a fluid-only run
 
     // Ranges of the two kinds (valid after every sort).
     std::size_t fluidBegin() const { return particles.kindBegin(ParticleKind::fluid); }

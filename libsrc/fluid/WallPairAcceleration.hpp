@@ -44,25 +44,32 @@ struct PairCoefficients {
 };
 
 // The acceleration of fluid particle i from wall particle k; rik = x_i - x_k, F the kernel's gradient factor.
+// viscous, if given, receives the no-slip viscous term's part of it (zero for free slip).
 template <int Dim>
 inline Vec<Dim> wallPairAcceleration(const FluidFields<Dim>& f, const PairCoefficients& vc, std::size_t i,
-                                     std::size_t k, const Vec<Dim>& rik, double r2, double F) {
+                                     std::size_t k, const Vec<Dim>& rik, double r2, double F,
+                                     Vec<Dim>* viscous = nullptr) {
     const double FV = F * f.Vc[k], rhoi = f.rho[i];
     Vec<Dim> acc = (-(f.p[i] + f.p[k]) / rhoi * FV) * rik;
     if (r2 < vc.r02 && r2 > 0) {
         const double r = std::sqrt(r2);
         acc += (vc.D * (vc.r0 / r - 1) * vc.r0 / (r2 * r)) * rik;
     }
-    if (!vc.wallViscous) return acc;
+    if (!vc.wallViscous) {
+        if (viscous) viscous->setZero();
+        return acc;
+    }
+    Vec<Dim> v;
     if (vc.model == ViscosityModel::artificial) {
         double uDotR = 0;
         for (int d = 0; d < Dim; ++d) uDotR += (f.wallViscousU[d][k] - f.u[d][i]) * rik[d];
-        acc += (vc.artificial / rhoi * (-uDotR / (r2 + vc.eta2)) * FV) * rik;
+        v = (vc.artificial / rhoi * (-uDotR / (r2 + vc.eta2)) * FV) * rik;
     } else {
         const double c = vc.nu * (1.0 + f.rho[k] / rhoi) * FV;
-        for (int d = 0; d < Dim; ++d) acc[d] += c * (f.u[d][i] - f.wallViscousU[d][k]);
+        for (int d = 0; d < Dim; ++d) v[d] = c * (f.u[d][i] - f.wallViscousU[d][k]);
     }
-    return acc;
+    if (viscous) *viscous = v;
+    return acc + v;
 }
 
 }  // namespace op

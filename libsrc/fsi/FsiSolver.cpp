@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "solid/functionObjects/EnergyBudget.hpp"
 
 namespace op {
 
@@ -82,6 +83,13 @@ FsiSolver<Dim>::FsiSolver(std::unique_ptr<DeltaSphSolver<Dim>> fluid, std::uniqu
                           const CouplingSettings& settings)
     : fluid_(std::move(fluid)), solid_(std::move(solid)), settings_(settings) {
     fluid_->structure().useAcceleration(settings_.wallAcceleration);
+    // the solid's side of the coupled energy budget, for the fluid's energyBudget function object
+    fluid_->setStructureEnergy([solid = solid_.get()] {
+        const SolidScene<Dim>& s = solid->scene();
+        const SolidEnergyTotals& e = s.energy;
+        return StructureEnergy{EnergyBudget<Dim>::kineticEnergy(s), EnergyBudget<Dim>::elasticEnergy(s), e.plastic,
+                               e.viscous, e.contact, e.external, e.load};
+    });
     if (fluid_->structure().empty())
         throw InputError(
             "constant/couplingProperties: the wetted bodies have no particles; the fluid would see no "

@@ -72,6 +72,7 @@ struct SolidEnergyTotals {
     double plastic = 0;   // sum_i V_i sigma_eq,i d epsbar_p,i
     double viscous = 0;   // dissipated by the artificial viscosity
     double contact = 0;   // taken up by contact (spring energy + damping + friction)
+    double load = 0;      // the externalForce's share of external (fsiCoupled: the fluid's work on the structure)
 };
 
 struct SolidNumerics {

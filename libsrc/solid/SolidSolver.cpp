@@ -612,16 +612,17 @@ void SolidSolver<Dim>::accumulateWork(double weight) {
     const Vec<Dim> g = scene_.gravity;
     if (load || !g.isZero()) {
         const auto& constraint = p.intField("constraint").values;
-        double loadPower = 0;
-#pragma omp parallel for schedule(static) reduction(+ : loadPower)
+        double loadPower = 0, externalForcePower = 0;
+#pragma omp parallel for schedule(static) reduction(+ : loadPower, externalForcePower)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = static_cast<std::size_t>(ii);
             if (constraint[i] >= 0) continue;
-            Vec<Dim> f = m(i) * g;
-            if (load) f += vectorAt<Dim>(*load, i);
-            loadPower += (w ? (*w)(i) : 1.0) * f.dot(vectorAt<Dim>(u, i));
+            const double wi = w ? (*w)(i) : 1.0;
+            loadPower += wi * m(i) * g.dot(vectorAt<Dim>(u, i));
+            if (load) externalForcePower += wi * vectorAt<Dim>(*load, i).dot(vectorAt<Dim>(u, i));
         }
-        external += loadPower;
+        external += loadPower + externalForcePower;
+        scene_.energy.load += weight * externalForcePower;
     }
     // The lines' power: each line's force, shared by mass, times its particles' mean velocity.
     if (!scene_.moorings.empty()) {

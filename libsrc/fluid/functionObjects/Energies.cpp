@@ -27,10 +27,15 @@ Energies<Dim>::Energies(const std::string& name, const Dictionary& dict, const T
 
 template <int Dim>
 FluidEnergies Energies<Dim>::compute(const FluidScene<Dim>& scene) const {
+    return fluidEnergies(scene, reference_, this->name());
+}
+
+template <int Dim>
+FluidEnergies fluidEnergies(const FluidScene<Dim>& scene, const Vec<Dim>& reference_, const std::string& who) {
     const auto& ps = scene.particles;
-    const Field& u = requireField(ps, "velocity", this->name());
-    const Field& m = requireField(ps, "mass", this->name());
-    const Field& rho = requireField(ps, "density", this->name());
+    const Field& u = requireField(ps, "velocity", who);
+    const Field& m = requireField(ps, "mass", who);
+    const Field& rho = requireField(ps, "density", who);
     const EquationOfState& eos = scene.parameters.eos;
     FluidEnergies e;
     for (std::size_t i = scene.fluidBegin(); i < scene.fluidEnd(); ++i) {
@@ -58,6 +63,8 @@ void Energies<Dim>::execute(const Time& time, const FluidScene<Dim>& scene) {
 
 template class Energies<2>;
 template class Energies<3>;
+template FluidEnergies fluidEnergies<2>(const FluidScene<2>&, const Vec<2>&, const std::string&);
+template FluidEnergies fluidEnergies<3>(const FluidScene<3>&, const Vec<3>&, const std::string&);
 
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<Energies<2>>("energies") &&

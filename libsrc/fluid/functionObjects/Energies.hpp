@@ -27,6 +27,11 @@ struct FluidEnergies {
     double total() const { return kinetic + potential + compressible; }
 };
 
+// The fluid particles' energies now, the potential -m g . (x - reference); `who` names the function object in the
+// error for a missing field.
+template <int Dim>
+FluidEnergies fluidEnergies(const FluidScene<Dim>& scene, const Vec<Dim>& reference, const std::string& who);
+
 template <int Dim>
 class Energies : public FunctionObject<FluidScene<Dim>> {
 public:

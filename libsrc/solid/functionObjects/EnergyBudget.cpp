@@ -65,8 +65,9 @@ void EnergyBudget<Dim>::execute(const Time& time, const SolidScene<Dim>& scene) 
                                    std::abs(plastic), std::abs(viscous), std::abs(contact), 1e-300});
     if (!file_)
         file_.emplace(this->caseDir(), this->name(), this->startTimeName(), "energy.dat",
-                      "Time\tkinetic\telastic\tplastic\tviscous\tcontact\texternal\tresidual");
-    file_->row(time.value(), kinetic, elastic, plastic, viscous, contact, external, (external - stored) / scale);
+                      "Time\tkinetic\telastic\tplastic\tviscous\tcontact\texternal\tresidual\tload");
+    file_->row(time.value(), kinetic, elastic, plastic, viscous, contact, external, (external - stored) / scale,
+               e.load - totals0_.load);
 }
 
 template class EnergyBudget<2>;

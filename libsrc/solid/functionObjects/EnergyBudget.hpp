@@ -1,11 +1,12 @@
 #pragma once
 // type energyBudget;
 // Where the work of the loading went: postProcessing/<name>/<startTime>/energy.dat with columns
-//   Time kinetic elastic plastic viscous contact external residual
+//   Time kinetic elastic plastic viscous contact external residual load
 // kinetic and elastic are the state now (elastic: sum V (s:s / 4G + p^2 / 2K)), plastic, viscous (artificial
 // viscosity), contact (penalty springs, damping, friction) and external (the work the clamped and prescribed
 // particles did) are time integrals from the start; residual = (external - the rest, changes since the start) /
-// max(external, the largest of the others), the relative gap the budget leaves.
+// max(external, the largest of the others), the relative gap the budget leaves; load is the externalForce's share
+// of external (fsiCoupled: the fluid's work on the structure).
 #include <optional>
 
 #include "functionObjects/FunctionObject.hpp"
