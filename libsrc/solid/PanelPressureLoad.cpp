@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "solid/SolidPropertiesKeys.hpp"
 
 namespace op {
 
@@ -25,15 +26,8 @@ bool headerValues(const std::string& line, const std::string& label, std::vector
 
 }  // namespace
 
-const KeyReference& solidLoadsKeys() {
-    static const KeyReference& reference = KeyReference::add({
-        .name = "solidLoads",
-        .file = "constant/solidProperties",
-        .summary = "constant/solidProperties' loads { }: recorded loads on a 2D solid (the file's other keys, "
-                   "materials, constraints, bodies, contact, moorings, are not in the reference yet)",
-        .usedBy = {"sphSolidFoam"},
-        .keys =
-            {
+std::vector<KeyDescription> panelPressureLoadKeys() {
+    return {
                 {.name = "loads",
                  .type = "dictionary",
                  .meaning = "loads from a record, each a sub-dictionary named as you like",
@@ -78,28 +72,11 @@ const KeyReference& solidLoadsKeys() {
                  .fallback = "yes",
                  .meaning = "the solid is held in the body's frame: every loaded particle also feels -m a_b, the "
                             "body's acceleration from the record"},
-            },
-        .reader =
-            [](const Dictionary& d) {
-                if (const Dictionary* loads = solidLoadsKeys().subDictPtr(d, "loads"))
-                    for (const auto& e : loads->entries()) {
-                        loads->markUsed(e.keyword());
-                        (void)PanelPressureLoad::readSettings(e.dict());
-                        e.dict().checkUnused();
-                    }
-            },
-    });
-    return reference;
+            };
 }
 
-namespace {
-
-const bool described = (solidLoadsKeys(), true);
-
-}  // namespace
-
 PanelPressureLoad::Settings PanelPressureLoad::readSettings(const Dictionary& dict) {
-    const KeyReference& keys = solidLoadsKeys();
+    const KeyReference& keys = solidPropertiesKeys();
     Settings s;
     (void)keys.choice(dict, "loads/<load>/type");
     s.file = keys.get<std::string>(dict, "loads/<load>/file");

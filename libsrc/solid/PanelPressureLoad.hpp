@@ -38,12 +38,10 @@
 
 namespace op {
 
-// The keys of constant/solidProperties' loads { }, described beside the code that reads them (-doc solidLoads).
-const KeyReference& solidLoadsKeys();
-
 class PanelPressureLoad {
 public:
-    // What one entry of loads { } says, read through solidLoadsKeys() (the record itself is read by the constructor).
+    // What one entry of loads { } says, read through solidPropertiesKeys() (panelPressureLoadKeys(), -doc
+    // solidProperties); the record itself is read by the constructor.
     struct Settings {
         std::string file;
         std::vector<std::string> regions;  // empty: all

@@ -3,13 +3,37 @@
 #include <limits>
 
 #include "core/Error.hpp"
+#include "solid/SolidPropertiesKeys.hpp"
 
 namespace op {
+
+std::vector<KeyDescription> solidMooringKeys() {
+    std::vector<KeyDescription> keys{
+        // a default of no lines (not `optional`), so that the annotated file shows both kinds of line, the
+        // default's with the optional parts left out and the other with them
+        {.name = "moorings",
+         .type = "dictionary",
+         .fallback = "{}",
+         .meaning = "mooring lines on the solid, each a sub-dictionary named as you like (default: none; the "
+                    "line the annotated file shows is an example)"},
+        {.name = "moorings/<line>", .type = "dictionary", .example = "left", .meaning = "one line"},
+    };
+    for (KeyDescription& k : mooringLineKeys("moorings/<line>/")) keys.push_back(std::move(k));
+    keys.push_back({.name = "moorings/<line>/radius",
+                    .type = "scalar",
+                    .fallback = "0",
+                    .range = atLeast(0),
+                    .units = "m",
+                    .meaning = "the line holds the solid particles within this distance of the fairlead at the "
+                               "start (0: the nearest particle only)"});
+    return keys;
+}
 
 template <int Dim>
 std::vector<SolidMooring<Dim>> readSolidMoorings(const Dictionary& solidProperties, const Vec<Dim>& gravity) {
     std::vector<SolidMooring<Dim>> out;
-    const Dictionary* moorings = solidProperties.subDictPtr("moorings");
+    const KeyReference& keys = solidPropertiesKeys();
+    const Dictionary* moorings = keys.subDictPtr(solidProperties, "moorings");
     if (!moorings) return out;
     for (const auto& e : moorings->entries()) {
         if (!e.isDict()) moorings->failAt(e.keyword(), "each mooring line is a dictionary { anchor ...; fairlead ...; }");
@@ -18,7 +42,7 @@ std::vector<SolidMooring<Dim>> readSolidMoorings(const Dictionary& solidProperti
         SolidMooring<Dim> m;
         m.name = e.keyword();
         m.line = readMooringLine<Dim>(md, gravity);
-        m.radius = md.getOrDefault<double>("radius", 0.0, atLeast(0));
+        m.radius = keys.get<double>(md, "moorings/<line>/radius");
         md.checkUnused();
         out.push_back(std::move(m));
     }

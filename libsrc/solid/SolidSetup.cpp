@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "core/dictionary/DimensionSet.hpp"
 #include "particles/kernels/KernelSelection.hpp"
+#include "solid/SolidPropertiesKeys.hpp"
 
 namespace op {
 
@@ -22,6 +23,58 @@ std::string joined(const std::vector<std::string>& names) {
     return s;
 }
 
+// One material { density; youngsModulus; poissonsRatio | shearModulus; constitutiveModel { ... } }.
+SolidMaterial readSolidMaterial(const std::string& name, const Dictionary& m) {
+    SolidMaterial mat;
+    mat.name = name;
+    mat.density = solidPropertiesKeys().getDimensioned(m, "materials/<material>/density", dimDensity);
+    mat.model = selectConstitutiveModel(m);
+    return mat;
+}
+
+// contact { }: its keys (the caller checks it against the bodies and the kernel).
+SolidContact readContact(const Dictionary& contact, double dx) {
+    const KeyReference& keys = solidPropertiesKeys();
+    SolidContact c;
+    c.enabled = keys.choice(contact, "contact/type") == "penalty";
+    if (!c.enabled) return c;  // its other keys are unknown then
+    const Entry* distance = contact.findEntry("distance");
+    if (distance && distance->startsWithWord("auto")) contact.markUsed("distance");  // auto: one particle spacing
+    c.distance = distance && !distance->startsWithWord("auto")
+                     ? keys.require<double>(contact, "contact/distance", greaterThan(0))
+                     : dx;
+    c.stiffnessFactor = keys.get<double>(contact, "contact/stiffness");
+    c.dampingRatio = keys.get<double>(contact, "contact/damping");
+    c.friction = keys.get<double>(contact, "contact/friction");
+    c.slipVelocity = keys.get<double>(contact, "contact/slipVelocity");
+    return c;
+}
+
+// One region's constraint { type fixed; } or { type prescribedVelocity; times (...); values (...); }: 0 fixed, 1 with
+// the table in `velocity`.
+template <int Dim>
+int readConstraint(const Dictionary& c, PrescribedVelocity<Dim>& velocity) {
+    const KeyReference& keys = solidPropertiesKeys();
+    if (keys.choice(c, "constraints/<region>/type") == "fixed") return 0;
+    velocity.times = keys.get<std::vector<double>>(c, "constraints/<region>/times");
+    keys.markUsed(c, "constraints/<region>/values");
+    velocity.values = c.get<std::vector<Vec<Dim>>>("values");
+    if (velocity.times.empty() || velocity.times.size() != velocity.values.size())
+        c.failAt("values", "give one velocity per entry of 'times' (" + std::to_string(velocity.times.size()) + ")");
+    for (std::size_t k = 1; k < velocity.times.size(); ++k)
+        if (!(velocity.times[k] > velocity.times[k - 1])) c.failAt("times", "the times must increase");
+    return 1;
+}
+
+// One symmetry plane { normal x | y | z; position; }.
+template <int Dim>
+SymmetryPlane readSymmetryPlane(const Dictionary& d) {
+    const KeyReference& keys = solidPropertiesKeys();
+    const std::string normal = keys.choice(d, "symmetryPlanes/<plane>/normal");
+    if (Dim == 2 && normal == "z") d.failAt("normal", "a 2D case's planes are normal to x or y (valid: x y)");
+    return {normal[0] - 'x', keys.get<double>(d, "symmetryPlanes/<plane>/position")};
+}
+
 // bodies { <name> { regions (...); } } and contact { ... }: every region in exactly one body; contact only between
 // bodies, so it needs two of them, and two bodies need a contact choice (without one they would pass through).
 template <int Dim>
@@ -29,8 +82,8 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
                 double dx) {
     SolidScene<Dim>& scene = setup.scene;
     setup.regionBody.assign(setup.regionMaterial.size(), -1);
-    const Dictionary* bodies = sp.subDictPtr("bodies");
-    const Dictionary* contact = sp.subDictPtr("contact");
+    const Dictionary* bodies = solidPropertiesKeys().subDictPtr(sp, "bodies");
+    const Dictionary* contact = solidPropertiesKeys().subDictPtr(sp, "contact");
     if (!bodies) {
         scene.bodyNames = {"solid"};
         for (auto& b : setup.regionBody) b = 0;
@@ -47,7 +100,7 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
         bodies->markUsed(e.keyword());
         const int body = static_cast<int>(scene.bodyNames.size());
         scene.bodyNames.push_back(e.keyword());
-        for (const auto& name : e.dict().get<std::vector<std::string>>("regions")) {
+        for (const auto& name : solidPropertiesKeys().get<std::vector<std::string>>(e.dict(), "bodies/<body>/regions")) {
             const int r = regionIndex(name);
             if (r < 0) e.dict().failAt("regions", "no region '" + name + "'; regions: " + joined(regionNames));
             if (setup.regionBody[r] >= 0)
@@ -68,19 +121,177 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
             "two or more bodies need contact { type penalty; } (or type none, and they pass through "
             "each other)");
     SolidContact& c = scene.contact;
-    c.enabled = contact->getChoice("type", {"penalty", "none"}) == "penalty";
+    c = readContact(*contact, dx);
     if (!c.enabled) return;
-    const Entry* distance = contact->findEntry("distance");
-    if (distance && distance->startsWithWord("auto")) contact->markUsed("distance");  // auto: one particle spacing
-    c.distance = distance && !distance->startsWithWord("auto") ? contact->get<double>("distance", greaterThan(0)) : dx;
-    c.stiffnessFactor = contact->getOrDefault<double>("stiffness", 1.0, greaterThan(0));
-    c.dampingRatio = contact->getOrDefault<double>("damping", 0.1, between(0, 1));
-    c.friction = contact->getOrDefault<double>("friction", 0.0, atLeast(0));
-    c.slipVelocity = contact->getOrDefault<double>("slipVelocity", 1e-3, greaterThan(0));
     if (c.distance > 2 * scene.numerics.h)
         contact->failAt("distance", "the contact distance must not exceed the kernel support 2h = " +
                                         std::to_string(2 * scene.numerics.h) + " m");
 }
+
+}  // namespace
+
+const KeyReference& solidPropertiesKeys() {
+    static const KeyReference& reference = [] () -> const KeyReference& {
+        std::vector<KeyDescription> keys{
+            {.name = "materials",
+             .type = "dictionary",
+             .meaning = "the materials, each a sub-dictionary named as genParticlesDict's regions name them"},
+            {.name = "materials/<material>", .type = "dictionary", .example = "steel", .meaning = "one material"},
+            {.name = "materials/<material>/density",
+             .type = "scalar",
+             .example = "7850",
+             .range = greaterThan(0),
+             .units = "kg/m^3",
+             .meaning = "the reference density rho0 (a dimension set before the value is checked)"},
+        };
+        for (KeyDescription& k : elasticConstantsKeys("materials/<material>/")) keys.push_back(std::move(k));
+        for (KeyDescription& k : constitutiveModelKeys("materials/<material>/")) keys.push_back(std::move(k));
+        const std::vector<KeyDescription> rest{
+            {.name = "constraints",
+             .type = "dictionary",
+             .meaning = "held regions, each a sub-dictionary named after its region (absent: none)",
+             .optional = true},
+            {.name = "constraints/<region>", .type = "dictionary", .example = "clamp", .meaning = "one region's"},
+            {.name = "constraints/<region>/type",
+             .type = "word",
+             .example = "fixed",
+             .choices = {"fixed", "prescribedVelocity"},
+             .meaning = "fixed: clamped; prescribedVelocity: moved with a velocity piecewise linear in time "
+                        "(constant beyond the table's ends)"},
+            {.name = "constraints/<region>/times",
+             .type = "list",
+             .example = "(0 0.001)",
+             .units = "s",
+             .meaning = "the table's times, increasing",
+             .onlyWith = "prescribedVelocity"},
+            {.name = "constraints/<region>/values",
+             .type = "list",
+             .example = "((0 0) (0 -1))",
+             .units = "m/s",
+             .meaning = "the velocity at each time (a vector of the case's dimension)",
+             .onlyWith = "prescribedVelocity"},
+            {.name = "bodies",
+             .type = "dictionary",
+             .meaning = "bodies of regions, between which contact acts (absent: one body of all regions)",
+             .optional = true},
+            {.name = "bodies/<body>", .type = "dictionary", .example = "plate", .meaning = "one body"},
+            {.name = "bodies/<body>/regions",
+             .type = "list",
+             .example = "(plate)",
+             .meaning = "its regions; every region in exactly one body"},
+            {.name = "contact",
+             .type = "dictionary",
+             .meaning = "contact between bodies (two or more bodies need it)",
+             .optional = true},
+            {.name = "contact/type",
+             .type = "word",
+             .example = "penalty",
+             .choices = {"none", "penalty"},
+             .meaning = "penalty: particles of different bodies closer than distance repel by a spring-dashpot; "
+                        "none: bodies pass through each other"},
+            {.name = "contact/distance",
+             .type = "scalar",
+             .example = "0.005",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the contact distance, at most the kernel support 2h (auto or absent: one spacing)",
+             .optional = true,
+             .onlyWith = "penalty"},
+            {.name = "contact/stiffness",
+             .type = "scalar",
+             .fallback = "1",
+             .range = greaterThan(0),
+             .units = "-",
+             .meaning = "the spring's stiffness over the material's own: k = stiffness M d^(Dim-2)",
+             .onlyWith = "penalty"},
+            {.name = "contact/damping",
+             .type = "scalar",
+             .fallback = "0.1",
+             .range = between(0, 1),
+             .units = "-",
+             .meaning = "the dashpot, as a fraction of the pair's critical damping",
+             .onlyWith = "penalty"},
+            {.name = "contact/friction",
+             .type = "scalar",
+             .fallback = "0",
+             .range = atLeast(0),
+             .units = "-",
+             .meaning = "Coulomb's friction coefficient",
+             .onlyWith = "penalty"},
+            {.name = "contact/slipVelocity",
+             .type = "scalar",
+             .fallback = "0.001",
+             .range = greaterThan(0),
+             .units = "m/s",
+             .meaning = "below this slip the friction grows in proportion to it (the regularisation)",
+             .onlyWith = "penalty"},
+            {.name = "symmetryPlanes",
+             .type = "dictionary",
+             .meaning = "planes the model is mirrored in, at most one per axis (absent: none)",
+             .optional = true},
+            {.name = "symmetryPlanes/<plane>", .type = "dictionary", .example = "mid", .meaning = "one plane"},
+            {.name = "symmetryPlanes/<plane>/normal",
+             .type = "word",
+             .example = "x",
+             .choices = {"x", "y", "z"},
+             .meaning = "the axis the plane is normal to (z only in 3D)"},
+            {.name = "symmetryPlanes/<plane>/position",
+             .type = "scalar",
+             .example = "0",
+             .units = "m",
+             .meaning = "where it crosses that axis"},
+        };
+        keys.insert(keys.end(), rest.begin(), rest.end());
+        for (KeyDescription& k : solidMooringKeys()) keys.push_back(std::move(k));
+        for (KeyDescription& k : panelPressureLoadKeys()) keys.push_back(std::move(k));
+        return KeyReference::add({
+            .name = "solidProperties",
+            .file = "constant/solidProperties",
+            .summary = "The solid's materials, constraints, bodies and contact, symmetry planes, mooring lines and "
+                       "recorded loads",
+            .usedBy = {"sphSolidFoam", "fsiCoupled"},
+            .keys = std::move(keys),
+            .reader = [](const Dictionary& d) { readSolidPropertiesKeys(d); },
+        });
+    }();
+    return reference;
+}
+
+void readSolidPropertiesKeys(const Dictionary& sp) {
+    const KeyReference& keys = solidPropertiesKeys();
+    const Dictionary& materials = keys.subDict(sp, "materials");
+    for (const auto& e : materials.entries()) {
+        materials.markUsed(e.keyword());
+        (void)readSolidMaterial(e.keyword(), e.dict());
+    }
+    if (const Dictionary* constraints = keys.subDictPtr(sp, "constraints"))
+        for (const auto& e : constraints->entries()) {
+            constraints->markUsed(e.keyword());
+            PrescribedVelocity<2> pv;
+            (void)readConstraint<2>(e.dict(), pv);
+        }
+    if (const Dictionary* bodies = keys.subDictPtr(sp, "bodies"))
+        for (const auto& e : bodies->entries()) {
+            bodies->markUsed(e.keyword());
+            (void)keys.get<std::vector<std::string>>(e.dict(), "bodies/<body>/regions");
+        }
+    if (const Dictionary* contact = keys.subDictPtr(sp, "contact")) (void)readContact(*contact, 0.01);
+    if (const Dictionary* planes = keys.subDictPtr(sp, "symmetryPlanes"))
+        for (const auto& e : planes->entries()) {
+            planes->markUsed(e.keyword());
+            (void)readSymmetryPlane<2>(e.dict());
+        }
+    (void)readSolidMoorings<2>(sp, Vec<2>(0, -9.81));
+    if (const Dictionary* loads = keys.subDictPtr(sp, "loads"))
+        for (const auto& e : loads->entries()) {
+            loads->markUsed(e.keyword());
+            (void)PanelPressureLoad::readSettings(e.dict());
+        }
+}
+
+namespace {
+
+const bool propertiesDescribed = (solidPropertiesKeys(), true);
 
 }  // namespace
 
@@ -184,25 +395,21 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
 
     // Materials.
     const Dictionary& sp = dicts.solidProperties;
-    const Dictionary& materials = sp.subDict("materials");
+    const KeyReference& keys = solidPropertiesKeys();
+    const Dictionary& materials = keys.subDict(sp, "materials");
     std::vector<std::string> materialNames;
     for (const auto& e : materials.entries()) {
         if (!e.isDict()) materials.failAt(e.keyword(), "each material is a dictionary { density ...; }");
         materials.markUsed(e.keyword());
         const Dictionary& m = e.dict();
-        SolidMaterial mat;
-        mat.name = e.keyword();
-        mat.density = m.getDimensioned("density", dimDensity);
-        if (!(mat.density > 0)) m.failAt("density", "the density must be positive");
-        mat.model = selectConstitutiveModel(m);
-        scene.materials.push_back(std::move(mat));
+        scene.materials.push_back(readSolidMaterial(e.keyword(), m));
         materialNames.push_back(e.keyword());
     }
     if (scene.materials.empty()) materials.fail("no materials given");
 
     // Regions: material by name, constraints by region name.
     const Dictionary& regions = info.subDict("regions");
-    const Dictionary* constraints = sp.subDictPtr("constraints");
+    const Dictionary* constraints = keys.subDictPtr(sp, "constraints");
     std::vector<std::string> regionNames;
     for (const auto& e : regions.entries()) {
         regions.markUsed(e.keyword());
@@ -226,18 +433,11 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
         regionNames.push_back(e.keyword());
         if (!constraints || !constraints->found(e.keyword())) continue;
         const Dictionary& c = constraints->subDict(e.keyword());
-        const std::string type = c.getChoice("type", {"fixed", "prescribedVelocity"});
-        if (type == "fixed") {
+        PrescribedVelocity<Dim> pv;
+        if (readConstraint<Dim>(c, pv) == 0) {
             setup.regionConstraint[index] = 0;
             continue;
         }
-        PrescribedVelocity<Dim> pv;
-        pv.times = c.get<std::vector<double>>("times");
-        pv.values = c.get<std::vector<Vec<Dim>>>("values");
-        if (pv.times.empty() || pv.times.size() != pv.values.size())
-            c.failAt("values", "give one velocity per entry of 'times' (" + std::to_string(pv.times.size()) + ")");
-        for (std::size_t k = 1; k < pv.times.size(); ++k)
-            if (!(pv.times[k] > pv.times[k - 1])) c.failAt("times", "the times must increase");
         scene.prescribed.push_back(std::move(pv));
         setup.regionConstraint[index] = static_cast<int>(scene.prescribed.size());
     }
@@ -251,13 +451,11 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
                         return s;
                     }());
     readBodies(sp, regionNames, setup, dx);
-    if (const Dictionary* planes = sp.subDictPtr("symmetryPlanes")) {
+    if (const Dictionary* planes = keys.subDictPtr(sp, "symmetryPlanes")) {
         for (const auto& e : planes->entries()) {
             if (!e.isDict()) planes->failAt(e.keyword(), "each plane is a dictionary { normal x|y|z; position; }");
             planes->markUsed(e.keyword());
-            const std::string normal = e.dict().getChoice(
-                "normal", Dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"});
-            scene.symmetryPlanes.push_back({normal[0] - 'x', e.dict().get<double>("position")});
+            scene.symmetryPlanes.push_back(readSymmetryPlane<Dim>(e.dict()));
         }
         if (scene.symmetryPlanes.size() > 3) planes->fail("at most one plane per axis");
         for (std::size_t a = 0; a < scene.symmetryPlanes.size(); ++a)
@@ -265,7 +463,7 @@ SolidCaseSetup<Dim> readSolidCase(const SolidCaseDictionaries& dicts, const Vec<
                 if (scene.symmetryPlanes[a].axis == scene.symmetryPlanes[b].axis)
                     planes->fail("two symmetry planes with the same normal");
     }
-    if (const Dictionary* loads = sp.subDictPtr("loads")) {
+    if (const Dictionary* loads = keys.subDictPtr(sp, "loads")) {
         if constexpr (Dim != 2) loads->fail("loads are 2D (a panelPressure record is vortexPlate's plane)");
         for (const auto& e : loads->entries()) {
             if (!e.isDict()) loads->failAt(e.keyword(), "each load is a dictionary { type panelPressure; file ...; }");

@@ -19,6 +19,7 @@
 //   seabed      yes (default): the anchor lies on a seabed the line can rest on (catenary)
 // The caller reads its own keys of the same dictionary and calls checkUnused.
 #include "core/Error.hpp"
+#include "core/dictionary/KeyReference.hpp"
 #include "core/dictionary/Dictionary.hpp"
 #include "fluid/rigid/CatenaryLine.hpp"
 #include "fluid/rigid/MooringSpring.hpp"
@@ -39,6 +40,79 @@ struct MooringLine {
         return spring.forceAt(x, u);
     }
 };
+
+// The line's keys as a key reference describes them, under `prefix` ("moorings/<line>/"); readMooringLine reads
+// them with these defaults and ranges (the rigid bodies' reference is still to come).
+inline std::vector<KeyDescription> mooringLineKeys(const std::string& prefix) {
+    const std::string spring = "linearSpring", catenary = "catenary";
+    return {
+        {.name = prefix + "type",
+         .type = "word",
+         .fallback = "linearSpring",
+         .choices = {"catenary", "linearSpring"},
+         .meaning = "linearSpring: a spring from anchor to fairlead; catenary: a quasi-static hanging line "
+                    "(needs gravity)"},
+        {.name = prefix + "anchor", .type = "vector", .example = "(-2 0)", .units = "m", .meaning = "the anchor"},
+        {.name = prefix + "fairlead",
+         .type = "vector",
+         .example = "(-0.25 0.45)",
+         .units = "m",
+         .meaning = "where the line holds the body, at the start"},
+        {.name = prefix + "stiffness",
+         .type = "scalar",
+         .example = "50",
+         .range = greaterThan(0),
+         .units = "N/m",
+         .meaning = "k (2D: per metre of span)",
+         .onlyWith = spring},
+        {.name = prefix + "restLength",
+         .type = "scalar",
+         .example = "1.8",
+         .range = atLeast(0),
+         .units = "m",
+         .meaning = "L0 (default: the start length |fairlead - anchor|)",
+         .optional = true,
+         .onlyWith = spring},
+        {.name = prefix + "damping",
+         .type = "scalar",
+         .fallback = "0",
+         .range = atLeast(0),
+         .units = "N s/m",
+         .meaning = "c along the line",
+         .onlyWith = spring},
+        {.name = prefix + "tensionOnly",
+         .type = "switch",
+         .fallback = "yes",
+         .meaning = "the line goes slack instead of pushing",
+         .onlyWith = spring},
+        {.name = prefix + "length",
+         .type = "scalar",
+         .example = "2.4",
+         .range = greaterThan(0),
+         .units = "m",
+         .meaning = "the unstretched length",
+         .onlyWith = catenary},
+        {.name = prefix + "weight",
+         .type = "scalar",
+         .example = "2",
+         .range = greaterThan(0),
+         .units = "N/m",
+         .meaning = "the submerged weight per metre (2D: per metre of span too)",
+         .onlyWith = catenary},
+        {.name = prefix + "EA",
+         .type = "scalar",
+         .example = "1e5",
+         .range = greaterThan(0),
+         .units = "N",
+         .meaning = "the axial stiffness (2D: per metre of span)",
+         .onlyWith = catenary},
+        {.name = prefix + "seabed",
+         .type = "switch",
+         .fallback = "yes",
+         .meaning = "the anchor lies on a seabed the line can rest on",
+         .onlyWith = catenary},
+    };
+}
 
 template <int Dim>
 MooringLine<Dim> readMooringLine(const Dictionary& md, const Vec<Dim>& gravity) {

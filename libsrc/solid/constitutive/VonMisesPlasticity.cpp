@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solid/SolidPropertiesKeys.hpp"
+
 namespace op {
 
 namespace {
@@ -14,9 +16,12 @@ double marcalFraction(double qOld, double qTrial, double yield) {
     return std::clamp((qTrial - yield) / (qTrial - qOld), 0.0, 1.0);
 }
 
+constexpr const char* vonMisesPath = "materials/<material>/constitutiveModel/";
+
 std::unique_ptr<ConstitutiveModel> makeVonMises(const Dictionary& material) {
-    const Dictionary& model = material.subDict("constitutiveModel");
-    const std::string integration = model.getChoice("integration", {"marcalDp", "radialReturn"}, "radialReturn");
+    const KeyReference& keys = solidPropertiesKeys();
+    const Dictionary& model = keys.subDict(material, "materials/<material>/constitutiveModel");
+    const std::string integration = keys.choice(model, std::string(vonMisesPath) + "integration");
     const ElasticConstants elastic = ElasticConstants::read(material);
     HardeningCurve hardening = HardeningCurve::read(model, "hardening");
     const std::optional<CowperSymonds> rate = CowperSymonds::read(model);
@@ -28,11 +33,53 @@ const bool registered = ConstitutiveModelRegistry::add("vonMises", makeVonMises)
 
 }  // namespace
 
+std::vector<KeyDescription> vonMisesKeys(const std::string& prefix) {
+    return {
+        {.name = prefix + "hardening",
+         .type = "list",
+         .example = "((250e6 2e9))",
+         .units = "Pa",
+         .meaning = "the yield stress's multi-linear hardening: rows (stress, d sigma_y / d epsbar_p), each slope "
+                    "from its stress on; the first stress is the initial yield stress",
+         .onlyWith = "vonMises"},
+        {.name = prefix + "integration",
+         .type = "word",
+         .fallback = "radialReturn",
+         .choices = {"marcalDp", "radialReturn"},
+         .meaning = "radialReturn: the implicit return map; marcalDp: the seed's Dp-matrix with Marcal's fraction",
+         .onlyWith = "vonMises"},
+        {.name = prefix + "rateDependence",
+         .type = "dictionary",
+         .meaning = "a strain-rate dependent yield stress (absent: none)",
+         .optional = true,
+         .onlyWith = "vonMises"},
+        {.name = prefix + "rateDependence/type",
+         .type = "word",
+         .example = "cowperSymonds",
+         .choices = {"cowperSymonds"},
+         .meaning = "Cowper-Symonds: sigma_y (1 + (epsdot / D)^(1/q))"},
+        {.name = prefix + "rateDependence/D",
+         .type = "scalar",
+         .example = "40.4",
+         .range = greaterThan(0),
+         .units = "1/s",
+         .meaning = "the law's reference strain rate"},
+        {.name = prefix + "rateDependence/q",
+         .type = "scalar",
+         .example = "5",
+         .range = greaterThan(0),
+         .units = "-",
+         .meaning = "the law's exponent"},
+    };
+}
+
 std::optional<CowperSymonds> CowperSymonds::read(const Dictionary& model) {
-    const Dictionary* dict = model.subDictPtr("rateDependence");
+    const KeyReference& keys = solidPropertiesKeys();
+    const std::string path = std::string(vonMisesPath) + "rateDependence";
+    const Dictionary* dict = keys.subDictPtr(model, path);
     if (!dict) return std::nullopt;
-    dict->getChoice("type", {"cowperSymonds"});  // the one law so far: a misspelt or other type names it
-    return CowperSymonds{dict->get<double>("D", greaterThan(0)), dict->get<double>("q", greaterThan(0))};
+    (void)keys.choice(*dict, path + "/type");  // the one law so far: a misspelt or other type names it
+    return CowperSymonds{keys.get<double>(*dict, path + "/D"), keys.get<double>(*dict, path + "/q")};
 }
 
 double equivalentStrainRate(const Eigen::Matrix3d& strainIncrement, double dt) {
