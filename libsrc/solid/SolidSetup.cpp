@@ -100,7 +100,8 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
         bodies->markUsed(e.keyword());
         const int body = static_cast<int>(scene.bodyNames.size());
         scene.bodyNames.push_back(e.keyword());
-        for (const auto& name : solidPropertiesKeys().get<std::vector<std::string>>(e.dict(), "bodies/<body>/regions")) {
+        for (const auto& name :
+             solidPropertiesKeys().get<std::vector<std::string>>(e.dict(), "bodies/<body>/regions")) {
             const int r = regionIndex(name);
             if (r < 0) e.dict().failAt("regions", "no region '" + name + "'; regions: " + joined(regionNames));
             if (setup.regionBody[r] >= 0)
@@ -131,7 +132,7 @@ void readBodies(const Dictionary& sp, const std::vector<std::string>& regionName
 }  // namespace
 
 const KeyReference& solidPropertiesKeys() {
-    static const KeyReference& reference = [] () -> const KeyReference& {
+    static const KeyReference& reference = []() -> const KeyReference& {
         std::vector<KeyDescription> keys{
             {.name = "materials",
              .type = "dictionary",
