@@ -208,6 +208,10 @@ void PanelPressureLoad::attach(const ParticleSet<2>& p, double dx) {
         if (!inRegions(region[i])) continue;
         Vec<2> xb(x(i, 0), x(i, 1));
         if (u) xb -= Vec<2>((*u)(i, 0), (*u)(i, 1));
+        // x - u carries the round-off of the run so far: on a grid of 1e-6 dx the reference position is the same
+        // after a restart as at the start, and so are the shares (a restart continues bit for bit)
+        const double grid = 1e-6 * dx;
+        for (int d = 0; d < 2; ++d) xb[d] = std::round(xb[d] / grid) * grid;
         xb -= origin_;
         double best = 1e300, s = 0;
         for (std::size_t j = 0; j < np; ++j) {
@@ -222,7 +226,10 @@ void PanelPressureLoad::attach(const ParticleSet<2>& p, double dx) {
         throw InputError("load '" + name_ + "': " + std::to_string(near.size()) +
                          " solid particles lie within a spacing of the contour of " + file_.string() +
                          "; is origin the body's centre in the solid's coordinates?");
-    std::sort(near.begin(), near.end(), [](const Loaded& a, const Loaded& b) { return a.s < b.s; });
+    // by place along the contour, then by id: the order of the particle set (which a restart's sort changes) does
+    // not enter
+    std::sort(near.begin(), near.end(),
+              [](const Loaded& a, const Loaded& b) { return a.s < b.s || (a.s == b.s && a.id < b.id); });
     const std::size_t n = near.size();
     for (std::size_t k = 0; k < n; ++k) {
         const double gap = k + 1 < n ? near[k + 1].s - near[k].s : near[0].s + perimeter - near[k].s;

@@ -131,6 +131,21 @@ TEST_CASE("panelPressure load: every panel's force reaches the solid whole, inte
     CHECK(total(p).x() == Approx(heldLoad.x()).margin(1e-10 * heldLoad.norm()));
     CHECK(total(p).y() == Approx(heldLoad.y()).margin(1e-10 * heldLoad.norm()));
 
+    // a restart reads positions and displacements with the run's round-off in them: reference positions off by
+    // 1e-15 m give the same shares, and so the same loads, to the bit (the corner particles lie as near one face as
+    // the other: the round-off alone would choose the face)
+    {
+        ParticleSet<2> exact = plate(Vec<2>::Zero()), off = plate(Vec<2>::Zero());
+        for (std::size_t i = 0; i < off.size(); ++i) off.x(0)[i] += 1e-15, off.x(1)[i] -= 1e-15;
+        PanelPressureLoad a = load(file, "time 3;"), b = load(file, "time 3;");
+        a.attach(exact, dx);
+        b.attach(off, dx);
+        a.addTo(2.0, exact);
+        b.addTo(2.0, off);
+        for (std::size_t i = 0; i < exact.size(); ++i)
+            for (int d = 0; d < 2; ++d) CHECK(off.field("externalForce")(i, d) == exact.field("externalForce")(i, d));
+    }
+
     // the clock past the record's end stops the run with the load's name and the record's span
     CHECK_THROWS_WITH(following.addTo(3.5, p),
                       Catch::Contains("load 'vortex'") && Catch::Contains("outside the record"));
