@@ -67,6 +67,7 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
     if (ps.count(ParticleKind::fluid) == 0) throw InputError("the case has no fluid particles (kind fluid)");
     if (ps.count(ParticleKind::solid) + ps.count(ParticleKind::rigid) > 0)
         throw InputError("deltaSphFluid handles fluid and wall particles; solid and rigid kinds need another solver");
+    scene_.energyRecorded = numerics_.energyBudget;
     const bool hadMass = ps.findField("mass") != nullptr;
     // A start density the region gave (genParticlesDict's fields { density ...; }) would be overwritten by the
     // hydrostatic start without a word: one of the two must go.
@@ -179,7 +180,7 @@ void DeltaSphSolver<Dim>::placeBoundaries(double time) {
 template <int Dim>
 void DeltaSphSolver<Dim>::bindFields() {
     f_ = FluidFields<Dim>::bind(scene_.particles);
-    f_.power = &power_;
+    f_.power = numerics_.energyBudget ? &power_ : nullptr;
 }
 
 template <int Dim>
@@ -194,6 +195,7 @@ double DeltaSphSolver<Dim>::kineticEnergy() const {
 
 template <int Dim>
 void DeltaSphSolver<Dim>::accumulatePower(double dt) {
+    if (!numerics_.energyBudget) return;
     FluidEnergyTotals& e = scene_.energy;
     e.wall += dt * power_.wall;
     e.structure += dt * power_.structure;
@@ -352,9 +354,9 @@ void DeltaSphSolver<Dim>::step(double dt, double time) {
         stepSymplectic(dt, time);
     if (numerics_.shifting.enabled) shift(dt);
     if (!numerics_.damping.empty()) {
-        const double before = kineticEnergy();
+        const double before = numerics_.energyBudget ? kineticEnergy() : 0.0;
         applyDamping(f_, numerics_.damping, dt);
-        scene_.energy.damping += kineticEnergy() - before;
+        if (numerics_.energyBudget) scene_.energy.damping += kineticEnergy() - before;
     }
     if (motion_.hasState()) motion_.absorb(scene_, time);
     checkState(time);
@@ -620,6 +622,7 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
     if (par.sps) os << ", SPS turbulence C_s " << par.smagorinsky << " C_I " << par.blin;
     if (par.diffusion != DensityDiffusion::none)
         os << ", diffusion " << diffusionName(par.diffusion) << " delta " << par.delta;
+    if (numerics_.energyBudget) os << ", energy exchanges for energyBudget";
     os << ")\n";
     for (const auto& z : numerics_.damping)
         os << "Damping zone: " << z.name << " (strength " << z.strength << " 1/s, exponent " << z.exponent << ")\n";

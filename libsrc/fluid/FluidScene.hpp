@@ -80,7 +80,8 @@ struct FluidScene {
     FluidParameters parameters;
     Vec<Dim> gravity = Vec<Dim>::Zero();
     std::vector<FloatingBodyReport<Dim>> bodies;  // the floating bodies' state after the last step
-    FluidEnergyTotals energy;                      // since the solver's start (FluidPower above)
+    FluidEnergyTotals energy;                      // since the solver's start (FluidPower above) ...
+    bool energyRecorded = false;                   // ... if the solver records it (FluidNumerics::energyBudget)
     std::function<StructureEnergy()> structureEnergy;  // fsiCoupled's; empty in a fluid-only run
 
     // Ranges of the two kinds (valid after every sort).

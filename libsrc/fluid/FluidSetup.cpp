@@ -480,4 +480,18 @@ template void readFluidProperties<3>(const Dictionary&, double, FluidParameters&
 template FluidNumerics readFluidSettings<2>(const FluidCaseDictionaries&, double, FluidScene<2>&);
 template FluidNumerics readFluidSettings<3>(const FluidCaseDictionaries&, double, FluidScene<3>&);
 
+bool functionObjectRequested(const Dictionary& functions, const std::string& type) {
+    for (const auto& e : functions.entries()) {
+        if (!e.isDict()) continue;
+        const Dictionary& d = e.dict();
+        const Entry* t = d.findEntry("type");
+        const Entry* enabled = d.findEntry("enabled");
+        if (t && t->startsWithWord(type) && !(enabled && (enabled->startsWithWord("no") ||
+                                                          enabled->startsWithWord("false") ||
+                                                          enabled->startsWithWord("off"))))
+            return true;
+    }
+    return false;
+}
+
 }  // namespace op

@@ -16,6 +16,9 @@ namespace op {
 
 struct FluidNumerics {
     std::string integrator = "symplectic";
+    // The rates record the energy exchanges (FluidScene.hpp's FluidPower) only for a case that asks for them: an
+    // energyBudget function object in controlDict's functions (energyBudgetRequested below).
+    bool energyBudget = false;
     int eulerEvery = 40;  // Verlet: every n-th step is an Euler step
     double skinFraction = 0.1;
     bool hydrostaticInit = false;
@@ -47,5 +50,8 @@ void readSphSchemes(const Dictionary& sc, double dx, FluidParameters& p, FluidNu
 // (constant/particles/particleInfo). Returns the numerical choices that are not per-pair parameters.
 template <int Dim>
 FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, FluidScene<Dim>& scene);
+
+// Whether controlDict's functions { } hold a function object of this type (an enabled one).
+bool functionObjectRequested(const Dictionary& functions, const std::string& type);
 
 }  // namespace op

@@ -21,7 +21,8 @@ int solve(const op::CommandLine& cmd, double dx) {
     op::Time time(cmd.caseDir());
     const auto dicts = op::FluidCaseDictionaries::read(cmd.caseDir());
     op::FluidScene<Dim> scene;
-    const op::FluidNumerics numerics = op::readFluidSettings<Dim>(dicts, dx, scene);
+    op::FluidNumerics numerics = op::readFluidSettings<Dim>(dicts, dx, scene);
+    numerics.energyBudget = op::functionObjectRequested(time.functions(), "energyBudget");
     dicts.checkUnused();
 
     const bool restart = std::filesystem::exists(cmd.caseDir() / time.startTimeName() / "uniform" / "time");

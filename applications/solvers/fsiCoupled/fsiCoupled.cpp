@@ -27,7 +27,8 @@ int solve(const op::CommandLine& cmd, double dx) {
     op::Time time(caseDir);
     const auto fluidDicts = op::FluidCaseDictionaries::read(caseDir);
     op::FluidScene<Dim> fluidScene;
-    const op::FluidNumerics numerics = op::readFluidSettings<Dim>(fluidDicts, dx, fluidScene);
+    op::FluidNumerics numerics = op::readFluidSettings<Dim>(fluidDicts, dx, fluidScene);
+    numerics.energyBudget = op::functionObjectRequested(time.functions(), "energyBudget");
     if (numerics.integrator != "symplectic")
         fluidDicts.sphSchemes.subDict("timeIntegration")
             .failAt("type", "fsiCoupled steps the fluid with symplectic only (its one rate evaluation per step "

@@ -17,6 +17,10 @@ void FluidEnergyBudget<Dim>::start(const Time& time, const FluidScene<Dim>& scen
         throw InputError(time.controlDictPath().string() + ": function object '" + this->name() +
                          "' (energyBudget) does not count the SPS closure's dissipation yet (system/sphSchemes "
                          "turbulence); without it the budget would not close");
+    if (!scene.energyRecorded)
+        throw InputError(time.controlDictPath().string() + ": function object '" + this->name() +
+                         "' (energyBudget): the solver was not asked to record the fluid's energy exchanges "
+                         "(FluidNumerics::energyBudget; the applications set it from controlDict's functions)");
     start_ = fluidEnergies<Dim>(scene, Vec<Dim>::Zero(), this->name());
     totals0_ = scene.energy;
     if (scene.structureEnergy) structure0_ = scene.structureEnergy();

@@ -20,6 +20,7 @@ struct Budget {
 
 Budget run(op::FluidScene<2> scene, double duration) {
     op::FluidNumerics numerics;
+    numerics.energyBudget = true;
     numerics.hasDomain = true;  // room for the spinning patch's corners
     for (int d = 0; d < 2; ++d) numerics.domainMin[d] = -1, numerics.domainMax[d] = 2;
     op::DeltaSphSolver<2> solver(std::move(scene), numerics, false);
