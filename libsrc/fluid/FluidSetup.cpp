@@ -485,11 +485,8 @@ bool functionObjectRequested(const Dictionary& functions, const std::string& typ
         if (!e.isDict()) continue;
         const Dictionary& d = e.dict();
         const Entry* t = d.findEntry("type");
-        const Entry* enabled = d.findEntry("enabled");
-        if (t && t->startsWithWord(type) && !(enabled && (enabled->startsWithWord("no") ||
-                                                          enabled->startsWithWord("false") ||
-                                                          enabled->startsWithWord("off"))))
-            return true;
+        // `enabled` as FunctionObjectList reads it (a switch, default yes)
+        if (t && t->startsWithWord(type) && d.getOrDefault<bool>("enabled", true)) return true;
     }
     return false;
 }

@@ -108,11 +108,7 @@ PanelPressureLoad::PanelPressureLoad(const std::string& name, const Dictionary& 
         }
         regions_.push_back(static_cast<int>(it - regionNames.begin()));
     }
-    origin_ = settings.origin;
-    ramp_ = settings.ramp;
-    frameInertia_ = settings.frameInertia;
-    held_ = settings.held;
-    heldTime_ = settings.time;
+    settings_ = settings;
 
     std::ifstream in(file_);
     if (!in)
@@ -159,8 +155,8 @@ PanelPressureLoad::PanelPressureLoad(const std::string& name, const Dictionary& 
         normal_.push_back(Vec<2>(nx[j], nz[j]).normalized());
         length_.push_back(len[j]);
     }
-    if (held_) {
-        if (heldTime_ < times_.front() || heldTime_ > times_.back())
+    if (settings_.held) {
+        if (settings_.time < times_.front() || settings_.time > times_.back())
             dict.failAt("time", "the record " + file_.string() + " covers t = " + std::to_string(times_.front()) +
                                     " .. " + std::to_string(times_.back()) + " s");
     }
@@ -212,7 +208,7 @@ void PanelPressureLoad::attach(const ParticleSet<2>& p, double dx) {
         // after a restart as at the start, and so are the shares (a restart continues bit for bit)
         const double grid = 1e-6 * dx;
         for (int d = 0; d < 2; ++d) xb[d] = std::round(xb[d] / grid) * grid;
-        xb -= origin_;
+        xb -= settings_.origin;
         double best = 1e300, s = 0;
         for (std::size_t j = 0; j < np; ++j) {
             const Vec<2> a = midpoint_[j] - 0.5 * length_[j] * tangent[j];
@@ -259,7 +255,7 @@ void PanelPressureLoad::attach(const ParticleSet<2>& p, double dx) {
 }
 
 PanelPressureLoad::Sample PanelPressureLoad::sampleAt(double t) const {
-    const double tr = held_ ? heldTime_ : t;
+    const double tr = settings_.held ? settings_.time : t;
     const double slack = 1e-9 * std::max(1.0, std::abs(tr));
     if (tr < times_.front() - slack || tr > times_.back() + slack)
         throw FatalError("load '" + name_ + "': the solid's time " + std::to_string(tr) + " s is outside the record " +
@@ -274,8 +270,8 @@ PanelPressureLoad::Sample PanelPressureLoad::sampleAt(double t) const {
 }
 
 double PanelPressureLoad::rampFactor(double t) const {
-    if (ramp_ <= 0 || t >= ramp_) return 1.0;
-    return 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(t, 0.0) / ramp_));
+    if (settings_.ramp <= 0 || t >= settings_.ramp) return 1.0;
+    return 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(t, 0.0) / settings_.ramp));
 }
 
 void PanelPressureLoad::addTo(double t, ParticleSet<2>& p) const {
@@ -292,7 +288,7 @@ void PanelPressureLoad::addTo(double t, ParticleSet<2>& p) const {
     const auto& ids = p.ids();
     for (std::size_t i = p.kindBegin(ParticleKind::solid); i < p.kindEnd(ParticleKind::solid); ++i) {
         if (!inRegions(region[i])) continue;
-        Vec<2> f = frameInertia_ ? Vec<2>(-m(i) * a) : Vec<2>::Zero();
+        Vec<2> f = settings_.frameInertia ? Vec<2>(-m(i) * a) : Vec<2>::Zero();
         if (const auto it = loaded_.find(ids[i]); it != loaded_.end())
             for (std::size_t k = shareStart_[it->second]; k < shareStart_[it->second + 1]; ++k) {
                 const std::size_t j = sharePanel_[k];
@@ -307,9 +303,9 @@ void PanelPressureLoad::describe(std::ostream& os) const {
     os << "  load " << name_ << ": panelPressure from " << file_.string() << " (" << midpoint_.size()
        << " panels, t = " << times_.front() << " .. " << times_.back() << " s), on " << loaded_.size()
        << " surface particles";
-    if (held_) os << ", held at t = " << heldTime_ << " s";
-    if (ramp_ > 0) os << ", ramped over " << ramp_ << " s";
-    os << (frameInertia_ ? ", with the frame's inertia -m a_b" : "") << "\n";
+    if (settings_.held) os << ", held at t = " << settings_.time << " s";
+    if (settings_.ramp > 0) os << ", ramped over " << settings_.ramp << " s";
+    os << (settings_.frameInertia ? ", with the frame's inertia -m a_b" : "") << "\n";
 }
 
 }  // namespace op

@@ -74,10 +74,8 @@ private:
     std::string name_;
     std::filesystem::path file_;
     std::vector<int> regions_;  // loaded region indices (empty: all)
-    Vec<2> origin_ = Vec<2>::Zero();
-    bool held_ = false, frameInertia_ = true;
+    Settings settings_;         // as read (origin, time held, ramp, frame inertia)
     bool inRegions(int region) const;
-    double heldTime_ = 0, ramp_ = 0;
     // the contour, chained: midpoint, normal, length per panel
     std::vector<Vec<2>> midpoint_, normal_;
     std::vector<double> length_;
