@@ -16,30 +16,262 @@
 
 namespace op {
 
+namespace {
+
+void readWallMotionKeys(const Dictionary& wallMotion);  // every entry as the solver reads it (the reference's reader)
+
+const std::string waveMakers = "regularWave irregularWave focusedWave";
+const std::string spectral = "irregularWave focusedWave";
+
+// constant/wallMotion's keys, read through these descriptions by readMotionLaw (one entry per moving wall region)
+// and by spectralWaveComponents.
+const KeyReference& wallMotionKeys() {
+    static const KeyReference& reference = []() -> const KeyReference& {
+        std::vector<KeyDescription> keys{
+            {.name = "<paddle>",
+             .type = "dictionary",
+             .example = "paddle",
+             .meaning = "one moving wall region; its name is yours (the log, a restart's uniform/wallMotion)"},
+            {.name = "<paddle>/region",
+             .type = "word",
+             .example = "paddle",
+             .meaning = "the wall region it moves, by its name in genParticlesDict's regions"},
+            {.name = "<paddle>/type",
+             .type = "word",
+             .example = "regularWave",
+             .choices = {"sinusoidal", "table", "flap", "regularWave", "irregularWave", "focusedWave"},
+             .meaning = "the motion: sinusoidal translation, a table of displacements, a flap's sinusoidal turn "
+                        "(2D), or a wave-maker from wave theory (regular, a JONSWAP sea, a NewWave group); each "
+                        "starts from the region's initial position, smoothly ramped in over rampTime"},
+            {.name = "<paddle>/amplitude",
+             .type = "vector",
+             .example = "(0.015 0)",
+             .units = "m",
+             .meaning = "the displacement's amplitude: x = x0 + A sin(omega t + phase)",
+             .onlyWith = "sinusoidal"},
+            {.name = "<paddle>/file",
+             .type = "word",
+             .example = "\"constant/paddleMotion.csv\"",
+             .meaning = "the table, one row per time: t dx dy [dz] (spaces, commas or tabs; '#' comments), "
+                        "times increasing, at least two rows; linear in between, held before and after; "
+                        "relative to the case",
+             .onlyWith = "table"},
+            {.name = "<paddle>/hinge",
+             .type = "vector",
+             .example = "(0.1 0)",
+             .units = "m",
+             .meaning = "the flap's hinge (2D); read too by a regularWave with wavemaker flap, whose hinge is on "
+                        "the floor, depth below the still-water level",
+             .onlyWith = "flap"},
+            {.name = "<paddle>/angle",
+             .type = "scalar",
+             .example = "5",
+             .units = "degrees",
+             .meaning = "the flap's largest angle from its rest, counter-clockwise positive",
+             .onlyWith = "flap"},
+            {.name = "<paddle>/wavemaker",
+             .type = "word",
+             .example = "piston",
+             .choices = {"piston", "flap"},
+             .meaning = "the paddle's shape: a piston, or a bottom-hinged flap (2D, regularWave only; give "
+                        "its hinge)",
+             .onlyWith = waveMakers},
+            {.name = "<paddle>/waveHeight",
+             .type = "scalar",
+             .example = "0.06",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the target wave height; the stroke from Biesel's transfer function; a wave above "
+                        "Miche's breaking limit 0.142 L tanh(kd) is refused",
+             .onlyWith = "regularWave"},
+            {.name = "<paddle>/period",
+             .type = "scalar",
+             .example = "1.2",
+             .range = greaterThan(0),
+             .units = "s",
+             .meaning = "the period of the motion (of the waves for a regularWave)",
+             .onlyWith = "sinusoidal flap regularWave"},
+            {.name = "<paddle>/phase",
+             .type = "scalar",
+             .fallback = "0",
+             .units = "rad",
+             .meaning = "the phase of the motion at t = 0",
+             .onlyWith = "sinusoidal flap regularWave"},
+            {.name = "<paddle>/depth",
+             .type = "scalar",
+             .example = "0.4",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the still-water depth at the paddle, for wave theory",
+             .onlyWith = waveMakers},
+            {.name = "<paddle>/order",
+             .type = "integer",
+             .fallback = "2",
+             .range = between(1, 2),
+             .meaning = "1: Biesel's first-order stroke; 2: with the second-order stroke that leaves no free "
+                        "second harmonic",
+             .onlyWith = "regularWave"},
+            {.name = "<paddle>/secondOrderTheory",
+             .type = "word",
+             .fallback = "schaffer",
+             .choices = {"schaffer", "madsen"},
+             .meaning = "the second-order stroke: the complete theory (Schaffer 1996) or Madsen's (1971) "
+                        "long-wave limit, a piston's only (within 3 % of the complete theory for kd < 0.5)",
+             .onlyWith = "regularWave"},
+            {.name = "<paddle>/direction",
+             .type = "vector",
+             .example = "(1 0)",
+             .meaning = "the way the waves go (the piston's stroke); a flap's is (1 0) or (-1 0)",
+             .onlyWith = waveMakers},
+            {.name = "<paddle>/spectrum",
+             .type = "word",
+             .fallback = "jonswap",
+             .choices = {"jonswap"},
+             .meaning = "the sea's spectrum (gamma 1: Pierson-Moskowitz)",
+             .onlyWith = "irregularWave"},
+            {.name = "<paddle>/significantWaveHeight",
+             .type = "scalar",
+             .example = "0.05",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the sea's Hs (= Hm0 of the components), below Miche's limit at the peak period",
+             .onlyWith = "irregularWave"},
+            {.name = "<paddle>/crestAmplitude",
+             .type = "scalar",
+             .example = "0.04",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the focused group's linear crest (twice it below Miche's limit at the peak period)",
+             .onlyWith = "focusedWave"},
+            {.name = "<paddle>/focusDistance",
+             .type = "scalar",
+             .example = "4",
+             .range = atLeast(0),
+             .units = "m",
+             .meaning = "where the group focuses, from the paddle's rest face",
+             .onlyWith = "focusedWave"},
+            {.name = "<paddle>/focusTime",
+             .type = "scalar",
+             .example = "20",
+             .range = atLeast(0),
+             .units = "s",
+             .meaning = "when the group focuses",
+             .onlyWith = "focusedWave"},
+            {.name = "<paddle>/peakPeriod",
+             .type = "scalar",
+             .example = "1.2",
+             .range = greaterThan(0),
+             .units = "s",
+             .meaning = "the spectrum's peak period Tp",
+             .onlyWith = spectral},
+            {.name = "<paddle>/gamma",
+             .type = "scalar",
+             .fallback = "3.3",
+             .range = between(1, 20),
+             .units = "-",
+             .meaning = "JONSWAP's peak enhancement factor",
+             .onlyWith = spectral},
+            {.name = "<paddle>/frequencyRange",
+             .type = "vector",
+             .fallback = "(0.5 3)",
+             .meaning = "(low high): the components' frequencies, in multiples of 1/Tp, 0 < low < high",
+             .onlyWith = spectral},
+            {.name = "<paddle>/components",
+             .type = "integer",
+             .fallback = "200",
+             .range = between(1, 100000),
+             .meaning = "how many equally spaced components (a sea repeats after components / (high - low) "
+                        "peak periods)",
+             .onlyWith = spectral},
+            {.name = "<paddle>/seed",
+             .type = "integer",
+             .fallback = "1",
+             .range = between(0, 2147483647),
+             .meaning = "the random phases' seed: the same seed, the same sea",
+             .onlyWith = "irregularWave"},
+            {.name = "<paddle>/rampTime",
+             .type = "scalar",
+             .fallback = "0",
+             .range = atLeast(0),
+             .units = "s",
+             .meaning = "the motion ramps in as 0.5 (1 - cos(pi t / rampTime)); 0: no ramp",
+             .onlyWith = "sinusoidal flap regularWave irregularWave focusedWave"},
+            {.name = "<paddle>/activeAbsorption",
+             .type = "dictionary",
+             .meaning = "the paddle absorbs the waves that come back to it: after each step it reads the "
+                        "surface in front of its face and corrects its velocity, U_c = -G (eta - eta_target) - "
+                        "X_c / driftTime (piston wave-makers only)",
+             .optional = true,
+             .onlyWith = waveMakers},
+            {.name = "<paddle>/activeAbsorption/gaugeDistance",
+             .type = "scalar",
+             .fallback = "0.05",
+             .range = atLeast(0),
+             .units = "m",
+             .meaning = "where the surface is read, in front of the moving face"},
+            {.name = "<paddle>/activeAbsorption/driftTime",
+             .type = "scalar",
+             .example = "12",
+             .range = greaterThan(0),
+             .units = "s",
+             .meaning = "the drift term's time, which keeps the paddle from walking away; default 10 periods "
+                        "(peak periods)",
+             .optional = true},
+            {.name = "<paddle>/activeAbsorption/gain",
+             .type = "word",
+             .example = "shallowWater",
+             .choices = {"linear", "shallowWater"},
+             .meaning = "G: linear, omega / (H/S)(kd) at a regularWave piston's own period (its default; exact "
+                        "for a returning wave of that period), or shallowWater, sqrt(g / d) (the only one and the "
+                        "default for a spectral paddle; 17 % too strong at kd 1.3)",
+             .optional = true},
+        };
+        return KeyReference::add({
+            .name = "wallMotion",
+            .file = "constant/wallMotion",
+            .summary = "Prescribed motion of wall regions: moving walls and wave-makers, with active absorption",
+            .usedBy = {"deltaSphFluid", "fsiCoupled"},
+            .keys = std::move(keys),
+            .reader = readWallMotionKeys,
+        });
+    }();
+    return reference;
+}
+
+const bool wallMotionDescribed = (wallMotionKeys(), true);
+
+// The description of a key of one entry (`key` without its "<paddle>/").
+std::string at(const std::string& key) {
+    return "<paddle>/" + key;
+}
+
+}  // namespace
+
 // The linear components of an irregularWave (JONSWAP) or focusedWave (NewWave) entry; errors name the key.
 std::vector<waves::WaveComponent> spectralWaveComponents(const Dictionary& d, double g, std::string* description) {
-    const std::string type = d.get<std::string>("type");
+    const KeyReference& keys = wallMotionKeys();
+    const std::string type = keys.choice(d, at("type"));
     if (type != "irregularWave" && type != "focusedWave")
         d.failAt("type", "'" + type + "' is not a spectral wave-maker (irregularWave or focusedWave)");
-    const double depth = d.get<double>("depth", greaterThan(0));
-    const double Tp = d.get<double>("peakPeriod", greaterThan(0));
-    const double gamma = d.getOrDefault<double>("gamma", 3.3, between(1, 20));
-    const auto range = d.getOrDefault<Vec2>("frequencyRange", Vec2(0.5, 3.0));  // in multiples of 1/Tp
+    const double depth = keys.get<double>(d, at("depth"));
+    const double Tp = keys.get<double>(d, at("peakPeriod"));
+    const double gamma = keys.get<double>(d, at("gamma"));
+    const auto range = keys.get<Vec2>(d, at("frequencyRange"));  // in multiples of 1/Tp
     if (!(range[0] > 0) || !(range[1] > range[0]))
         d.failAt("frequencyRange", "give (low high) in multiples of the peak frequency, 0 < low < high");
-    const int count = d.getOrDefault<int>("components", 200, between(1, 100000));
+    const int count = keys.get<int>(d, at("components"));
     const double fLow = range[0] / Tp, fHigh = range[1] / Tp;
     std::vector<waves::WaveComponent> components;
     std::ostringstream s;
     if (type == "irregularWave") {
-        const double Hs = d.get<double>("significantWaveHeight", greaterThan(0));
-        const auto seed = static_cast<std::uint32_t>(d.getOrDefault<int>("seed", 1, between(0, 2147483647)));
+        const double Hs = keys.get<double>(d, at("significantWaveHeight"));
+        const auto seed = static_cast<std::uint32_t>(keys.get<int>(d, at("seed")));
         components = waves::jonswapComponents(Hs, Tp, gamma, fLow, fHigh, count, seed, depth, g);
         s << "JONSWAP Hs " << Hs << " m, Tp " << Tp << " s, gamma " << gamma << ", " << count << " components over "
           << fLow << ".." << fHigh << " Hz (repeats after " << 1 / ((fHigh - fLow) / count) << " s), seed " << seed;
     } else {
-        const double A = d.get<double>("crestAmplitude", greaterThan(0));
-        const double xf = d.get<double>("focusDistance", atLeast(0)), tf = d.get<double>("focusTime", atLeast(0));
+        const double A = keys.get<double>(d, at("crestAmplitude"));
+        const double xf = keys.get<double>(d, at("focusDistance")), tf = keys.get<double>(d, at("focusTime"));
         components = waves::newWaveComponents(A, Tp, gamma, fLow, fHigh, count, xf, tf, depth, g);
         s << "NewWave crest " << A << " m at " << xf << " m from the paddle at t = " << tf << " s, Tp " << Tp
           << " s, gamma " << gamma << ", " << count << " components over " << fLow << ".." << fHigh << " Hz";
@@ -52,7 +284,7 @@ std::vector<waves::WaveComponent> spectralWaveComponents(const Dictionary& d, do
     if (type == "focusedWave" && 2 * crest > Hmax)
         d.failAt("crestAmplitude", "a focused crest of " + std::to_string(crest) + " m makes a wave higher than "
                                    "Miche's breaking limit " + std::to_string(Hmax) + " m at the peak period");
-    if (type == "irregularWave" && d.get<double>("significantWaveHeight") > Hmax)
+    if (type == "irregularWave" && keys.get<double>(d, at("significantWaveHeight")) > Hmax)
         d.failAt("significantWaveHeight", "Hs above Miche's breaking limit " + std::to_string(Hmax) +
                                               " m at the peak period: the sea breaks at the paddle");
     if (description) *description = s.str();
@@ -81,15 +313,27 @@ Vec<Dim> readVector(const Dictionary& d, const std::string& key) {
         return d.get<Vec3>(key);
 }
 
+// The descriptions a translation law's keys are read through: a reference and the entry's path in it.
+struct LawKeys {
+    const KeyReference& keys;
+    std::string prefix;
+    template <class T>
+    T get(const Dictionary& d, const std::string& key) const {
+        return keys.get<T>(d, prefix + key);
+    }
+};
+
+const LawKeys paddleKeys{wallMotionKeys(), "<paddle>/"};
+
 // x = x0 + ramp(t) A sin(omega t + phase)
 template <int Dim>
 class Sinusoidal : public MotionLaw<Dim> {
 public:
-    explicit Sinusoidal(const Dictionary& d)
-        : A_(readVector<Dim>(d, "amplitude")),
-          omega_(2 * M_PI / d.get<double>("period", greaterThan(0))),
-          phase_(d.getOrDefault<double>("phase", 0.0)),
-          ramp_(d.getOrDefault<double>("rampTime", 0.0, atLeast(0))) {}
+    Sinusoidal(const Dictionary& d, const LawKeys& k)
+        : A_(k.get<Vec<Dim>>(d, "amplitude")),
+          omega_(2 * M_PI / k.get<double>(d, "period")),
+          phase_(k.get<double>(d, "phase")),
+          ramp_(k.get<double>(d, "rampTime")) {}
     void evaluate(double t, const Vec<Dim>& x0, Vec<Dim>& x, Vec<Dim>& u, Vec<Dim>& a) const override {
         const Ramp r(t, ramp_);
         const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
@@ -115,12 +359,12 @@ private:
 class RegularWaveStroke {
 public:
     RegularWaveStroke(const Dictionary& d, double g, waves::PaddleShape shape)
-        : omega_(2 * M_PI / d.get<double>("period", greaterThan(0))),
-          phase_(d.getOrDefault<double>("phase", 0.0)),
-          ramp_(d.getOrDefault<double>("rampTime", 0.0, atLeast(0))),
-          H_(d.get<double>("waveHeight", greaterThan(0))),
-          depth_(d.get<double>("depth", greaterThan(0))) {
-        const int order = d.getOrDefault<int>("order", 2, between(1, 2));
+        : omega_(2 * M_PI / wallMotionKeys().get<double>(d, at("period"))),
+          phase_(wallMotionKeys().get<double>(d, at("phase"))),
+          ramp_(wallMotionKeys().get<double>(d, at("rampTime"))),
+          H_(wallMotionKeys().get<double>(d, at("waveHeight"))),
+          depth_(wallMotionKeys().get<double>(d, at("depth"))) {
+        const int order = wallMotionKeys().get<int>(d, at("order"));
         k_ = waves::waveNumber(omega_, depth_, g);
         const double kd = k_ * depth_;
         // Miche's limit: a regular wave higher than 0.142 L tanh(kd) breaks; no paddle motion makes it.
@@ -135,9 +379,9 @@ public:
         std::ostringstream s;
         s << (piston ? "stroke " : "stroke at the still-water level ") << 2 * half_ << " m, k " << k_ << " 1/m";
         if (order == 2) {
-            const std::vector<std::string> theories =
-                piston ? std::vector<std::string>{"schaffer", "madsen"} : std::vector<std::string>{"schaffer"};
-            const std::string theory = d.getChoice("secondOrderTheory", theories, "schaffer");
+            const std::string theory = wallMotionKeys().choice(d, at("secondOrderTheory"));
+            if (theory == "madsen" && !piston)
+                d.failAt("secondOrderTheory", "madsen is a piston's long-wave stroke; a flap has schaffer only");
             const waves::SecondOrderStroke full = waves::secondOrderStroke(shape, H_, omega_, depth_, g);
             X2_ = theory == "madsen" ? std::complex<double>(0, -waves::madsenSecondOrderAmplitude(H_, depth_, k_))
                                       : full.amplitude;
@@ -184,7 +428,7 @@ template <int Dim>
 class RegularWavePiston : public MotionLaw<Dim> {
 public:
     RegularWavePiston(const Dictionary& d, double g)
-        : e_(readVector<Dim>(d, "direction")), stroke_(d, g, waves::PaddleShape::piston) {
+        : e_(wallMotionKeys().get<Vec<Dim>>(d, at("direction"))), stroke_(d, g, waves::PaddleShape::piston) {
         if (e_.norm() == 0) d.failAt("direction", "the paddle's direction must not be zero");
         e_.normalize();
     }
@@ -213,11 +457,12 @@ template <int Dim>
 class SpectralPiston : public MotionLaw<Dim> {
 public:
     SpectralPiston(const Dictionary& d, double g)
-        : e_(readVector<Dim>(d, "direction")), ramp_(d.getOrDefault<double>("rampTime", 0.0, atLeast(0))) {
+        : e_(wallMotionKeys().get<Vec<Dim>>(d, at("direction"))),
+          ramp_(wallMotionKeys().get<double>(d, at("rampTime"))) {
         if (e_.norm() == 0) d.failAt("direction", "the paddle's direction must not be zero");
         e_.normalize();
         components_ = spectralWaveComponents(d, g, &describe_);
-        const double depth = d.get<double>("depth");
+        const double depth = wallMotionKeys().get<double>(d, at("depth"));
         depth_ = depth;
         for (const auto& w : components_) stroke_.push_back(w.amplitude / waves::pistonHeightPerStroke(w.k * depth));
     }
@@ -269,9 +514,9 @@ void rotateAbout(const Vec2& hinge, const Vec2& x0, double th, double w, double 
 class Flap : public MotionLaw<2> {
 public:
     explicit Flap(const Dictionary& d)
-        : Flap(d.get<Vec2>("hinge"), d.get<double>("angle") * M_PI / 180,
-               2 * M_PI / d.get<double>("period", greaterThan(0)), d.getOrDefault<double>("phase", 0.0),
-               d.getOrDefault<double>("rampTime", 0.0, atLeast(0))) {}
+        : Flap(wallMotionKeys().get<Vec2>(d, at("hinge")), wallMotionKeys().get<double>(d, at("angle")) * M_PI / 180,
+               2 * M_PI / wallMotionKeys().get<double>(d, at("period")), wallMotionKeys().get<double>(d, at("phase")),
+               wallMotionKeys().get<double>(d, at("rampTime"))) {}
     Flap(const Vec2& hinge, double angle, double omega, double phase, double ramp)
         : hinge_(hinge), angle_(angle), omega_(omega), phase_(phase), ramp_(ramp) {}
     void evaluate(double t, const Vec2& x0, Vec2& x, Vec2& u, Vec2& a) const override {
@@ -298,8 +543,8 @@ private:
 class RegularWaveFlap : public MotionLaw<2> {
 public:
     RegularWaveFlap(const Dictionary& d, double g)
-        : hinge_(d.get<Vec2>("hinge")), stroke_(d, g, waves::PaddleShape::flap) {
-        const Vec2 e = d.get<Vec2>("direction");
+        : hinge_(wallMotionKeys().get<Vec2>(d, at("hinge"))), stroke_(d, g, waves::PaddleShape::flap) {
+        const Vec2 e = wallMotionKeys().get<Vec2>(d, at("direction"));
         if (std::abs(e.y()) > 1e-12 * e.norm() || e.x() == 0)
             d.failAt("direction", "a flap makes waves along x: direction (1 0) or (-1 0)");
         // Waves towards +x: the top of the flap moves +x first, a clockwise (negative) turn about the hinge.
@@ -326,8 +571,10 @@ private:
 template <int Dim>
 class Table : public MotionLaw<Dim> {
 public:
-    Table(const Dictionary& d, const std::filesystem::path& caseDir) {
-        std::filesystem::path file = d.get<std::string>("file");
+    // loadFiles false: the key only (the key reference's reader).
+    Table(const Dictionary& d, const std::filesystem::path& caseDir, const LawKeys& k, bool loadFiles) {
+        std::filesystem::path file = k.get<std::string>(d, "file");
+        if (!loadFiles) return;
         if (file.is_relative()) file = caseDir / file;
         std::ifstream in(file);
         if (!in) d.failAt("file", "cannot open the motion table " + file.string());
@@ -378,22 +625,113 @@ private:
     std::vector<Vec<Dim>> d_;
 };
 
+// One entry of constant/wallMotion: its law, what the log says of it and its active absorption.
+template <int Dim>
+struct ParsedLaw {
+    std::unique_ptr<MotionLaw<Dim>> law;
+    std::string type, detail;
+    bool absorbs = false;
+    Vec<Dim> direction = Vec<Dim>::Zero();
+    double gaugeDistance = 0, driftTime = 0, gain = 0;
+};
+
+// Reads one entry through wallMotionKeys (its region is checked by the caller against the case's regions); gravity
+// g for the wave-makers; loadFiles false reads a table's key without its file (the key reference's reader).
+template <int Dim>
+ParsedLaw<Dim> readMotionLaw(const Dictionary& d, double g, const std::filesystem::path& caseDir, bool loadFiles) {
+    const KeyReference& keys = wallMotionKeys();
+    ParsedLaw<Dim> p;
+    (void)keys.get<std::string>(d, at("region"));
+    p.type = keys.choice(d, at("type"));
+    if (Dim == 3 && p.type == "flap")
+        d.failAt("type", "a flap turns about a hinge line, 2D only; in 3D: sinusoidal, table or a piston wave-maker");
+    std::string maker;
+    if (waveMakers.find(p.type) != std::string::npos) {
+        maker = keys.choice(d, at("wavemaker"));
+        if (maker == "flap" && (Dim == 3 || p.type != "regularWave"))
+            d.failAt("wavemaker", "a flap wave-maker is a 2D regularWave's; " + p.type + " in " + std::to_string(Dim) +
+                                      "D is a piston");
+    }
+    if (p.type == "regularWave" && maker == "piston") {
+        auto law = std::make_unique<RegularWavePiston<Dim>>(d, g);
+        p.detail = ", piston, " + law->describe();
+        p.law = std::move(law);
+    } else if (p.type == "regularWave") {
+        if constexpr (Dim == 2) {
+            auto law = std::make_unique<RegularWaveFlap>(d, g);
+            p.detail = ", flap, " + law->describe();
+            p.law = std::move(law);
+        }
+    } else if (p.type == "irregularWave" || p.type == "focusedWave") {
+        if (p.type == "irregularWave") (void)keys.choice(d, at("spectrum"));
+        auto law = std::make_unique<SpectralPiston<Dim>>(d, g);
+        p.detail = ", piston, " + law->describe();
+        p.law = std::move(law);
+    } else if (p.type == "sinusoidal")
+        p.law = std::make_unique<Sinusoidal<Dim>>(d, paddleKeys);
+    else if (p.type == "table")
+        p.law = std::make_unique<Table<Dim>>(d, caseDir, paddleKeys, loadFiles);
+    else if constexpr (Dim == 2)
+        p.law = std::make_unique<Flap>(d);
+    if (const Dictionary* ab = keys.subDictPtr(d, at("activeAbsorption"))) {
+        if (!(p.law->stillWaterDepth() > 0) || maker != "piston")
+            d.failAt("activeAbsorption",
+                     "active absorption needs a piston wave-maker (type regularWave, "
+                     "irregularWave or focusedWave with wavemaker piston)");
+        p.absorbs = true;
+        p.direction = keys.get<Vec<Dim>>(d, at("direction")).normalized();
+        p.gaugeDistance = keys.getDimensioned(*ab, at("activeAbsorption/gaugeDistance"), dimLength);
+        const double T =
+            p.type == "regularWave" ? keys.get<double>(d, at("period")) : keys.get<double>(d, at("peakPeriod"));
+        p.driftTime = 10 * T;
+        if (ab->found("driftTime")) {
+            (void)keys.key(at("activeAbsorption/driftTime"));
+            p.driftTime = ab->getDimensioned("driftTime", dimTime);
+            if (!(p.driftTime > 0)) ab->failAt("driftTime", "the drift time must be > 0 [s]");
+        }
+        const bool regular = p.law->regularWaveAbsorptionGain() > 0;
+        std::string gain = regular ? "linear" : "shallowWater";
+        if (ab->found("gain")) gain = keys.choice(*ab, at("activeAbsorption/gain"));
+        if (gain == "linear" && !regular)
+            ab->failAt("gain",
+                       "linear is a regularWave piston's gain at its own period; a spectral paddle's is "
+                       "shallowWater");
+        p.gain = gain == "linear" ? p.law->regularWaveAbsorptionGain() : std::sqrt(g / p.law->stillWaterDepth());
+        ab->checkUnused();
+        p.detail += ", active absorption (gauge " + std::to_string(p.gaugeDistance) + " m in front, gain " + gain +
+                    " " + std::to_string(p.gain) + " 1/s)";
+    }
+    d.checkUnused();
+    return p;
+}
+
+void readWallMotionKeys(const Dictionary& wallMotion) {
+    for (const auto& e : wallMotion.entries()) {
+        wallMotion.markUsed(e.keyword());
+        (void)readMotionLaw<2>(e.dict(), 9.81, {}, false);
+    }
+}
+
 }  // namespace
 
 template <int Dim>
-std::unique_ptr<MotionLaw<Dim>> makeTranslationLaw(const Dictionary& d, const std::filesystem::path& caseDir) {
-    const std::string type = d.getChoice("type", {"sinusoidal", "table"});
+std::unique_ptr<MotionLaw<Dim>> makeTranslationLaw(const Dictionary& d, const std::filesystem::path& caseDir,
+                                                   const KeyReference& keys, const std::string& prefix,
+                                                   bool loadFiles) {
+    const LawKeys k{keys, prefix};
     std::unique_ptr<MotionLaw<Dim>> law;
-    if (type == "sinusoidal")
-        law = std::make_unique<Sinusoidal<Dim>>(d);
+    if (keys.choice(d, prefix + "type") == "sinusoidal")
+        law = std::make_unique<Sinusoidal<Dim>>(d, k);
     else
-        law = std::make_unique<Table<Dim>>(d, caseDir);
+        law = std::make_unique<Table<Dim>>(d, caseDir, k, loadFiles);
     d.checkUnused();
     return law;
 }
 
-template std::unique_ptr<MotionLaw<2>> makeTranslationLaw<2>(const Dictionary&, const std::filesystem::path&);
-template std::unique_ptr<MotionLaw<3>> makeTranslationLaw<3>(const Dictionary&, const std::filesystem::path&);
+template std::unique_ptr<MotionLaw<2>> makeTranslationLaw<2>(const Dictionary&, const std::filesystem::path&,
+                                                             const KeyReference&, const std::string&, bool);
+template std::unique_ptr<MotionLaw<3>> makeTranslationLaw<3>(const Dictionary&, const std::filesystem::path&,
+                                                             const KeyReference&, const std::string&, bool);
 
 template <int Dim>
 WallMotion<Dim>::WallMotion(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles,
@@ -415,69 +753,30 @@ WallMotion<Dim>::WallMotion(const std::filesystem::path& caseDir, ParticleSet<Di
         if (!e.isDict()) dict.failAt(e.keyword(), "each moving region is a dictionary { region ...; type ...; }");
         dict.markUsed(e.keyword());
         const Dictionary& d = e.dict();
+        ParsedLaw<Dim> parsed = readMotionLaw<Dim>(d, g(), caseDir, true);
         const std::string region = d.getChoice("region", regionNames);
         const Dictionary& r = regions.subDict(region);
         if (r.get<std::string>("kind") != "wall") d.failAt("region", "region '" + region + "' is not a wall region");
         const int index = r.get<int>("index");
         if (index < 0 || index >= static_cast<int>(lawOfRegion_.size())) d.failAt("region", "bad region index");
-        std::vector<std::string> types{"sinusoidal", "table", "regularWave", "irregularWave", "focusedWave"};
-        if constexpr (Dim == 2) types.push_back("flap");
-        const std::string type = d.getChoice("type", types);
-        std::string detail;
-        if (type == "regularWave") {
-            std::vector<std::string> makers{"piston"};
-            if constexpr (Dim == 2) makers.push_back("flap");
-            const std::string maker = d.getChoice("wavemaker", makers);
-            if (maker == "piston") {
-                auto law = std::make_unique<RegularWavePiston<Dim>>(d, g());
-                detail = ", piston, " + law->describe();
-                laws_.push_back(std::move(law));
-            } else if constexpr (Dim == 2) {
-                auto law = std::make_unique<RegularWaveFlap>(d, g());
-                detail = ", flap, " + law->describe();
-                laws_.push_back(std::move(law));
-            }
-        } else if (type == "irregularWave" || type == "focusedWave") {
-            d.getChoice("wavemaker", {"piston"});
-            if (type == "irregularWave") d.getChoice("spectrum", {"jonswap"}, "jonswap");
-            auto law = std::make_unique<SpectralPiston<Dim>>(d, g());
-            detail = ", piston, " + law->describe();
-            laws_.push_back(std::move(law));
-        } else if (type == "sinusoidal")
-            laws_.push_back(std::make_unique<Sinusoidal<Dim>>(d));
-        else if (type == "table")
-            laws_.push_back(std::make_unique<Table<Dim>>(d, caseDir));
-        else if constexpr (Dim == 2)
-            laws_.push_back(std::make_unique<Flap>(d));
+        std::string detail = parsed.detail;
+        laws_.push_back(std::move(parsed.law));
         absorberOfLaw_.push_back(-1);
-        if (const Dictionary* ab = d.subDictPtr("activeAbsorption")) {
-            if (!(laws_.back()->stillWaterDepth() > 0) || d.getOrDefault<std::string>("wavemaker", "") != "piston")
-                d.failAt("activeAbsorption", "active absorption needs a piston wave-maker (type regularWave, "
-                                             "irregularWave or focusedWave with wavemaker piston)");
+        if (parsed.absorbs) {
             Absorber a;
             a.name = e.keyword();
             a.law = static_cast<int>(laws_.size()) - 1;
-            a.e = readVector<Dim>(d, "direction").normalized();
+            a.e = parsed.direction;
             a.depth = laws_.back()->stillWaterDepth();
             a.g = g();
-            a.gaugeDistance = ab->getDimensionedOrDefault("gaugeDistance", dimLength, 0.05);
-            if (!(a.gaugeDistance >= 0)) ab->failAt("gaugeDistance", "the gauge's distance must be >= 0 [m]");
-            const double T = d.found("period") ? d.get<double>("period") : d.get<double>("peakPeriod");
-            a.driftTime = ab->getDimensionedOrDefault("driftTime", dimTime, 10 * T);
-            if (!(a.driftTime > 0)) ab->failAt("driftTime", "the drift time must be > 0 [s]");
-            const bool regular = laws_.back()->regularWaveAbsorptionGain() > 0;
-            const std::string gain = regular ? ab->getChoice("gain", {"linear", "shallowWater"}, "linear")
-                                             : ab->getChoice("gain", {"shallowWater"}, "shallowWater");
-            a.gain = gain == "linear" ? laws_.back()->regularWaveAbsorptionGain() : std::sqrt(a.g / a.depth);
-            ab->checkUnused();
+            a.gaugeDistance = parsed.gaugeDistance;
+            a.driftTime = parsed.driftTime;
+            a.gain = parsed.gain;
             absorberOfLaw_.back() = static_cast<int>(absorbers_.size());
             absorbers_.push_back(a);
-            detail += ", active absorption (gauge " + std::to_string(a.gaugeDistance) + " m in front, gain " + gain +
-                      " " + std::to_string(a.gain) + " 1/s)";
         }
-        d.checkUnused();
         lawOfRegion_[index] = static_cast<int>(laws_.size()) - 1;
-        names_.push_back(e.keyword() + " (" + type + ", region " + region + detail + ")");
+        names_.push_back(e.keyword() + " (" + parsed.type + ", region " + region + detail + ")");
     }
     // The start positions the laws move from travel with the particles as a field (exact restarts).
     if (!particles.findField("initialPosition")) {

@@ -78,10 +78,15 @@ public:
     virtual bool rotates() const { return false; }
 };
 
-// A translation law by name (sinusoidal or table), for a floating body's prescribed motion; file paths relative to
-// caseDir.
+class KeyReference;
+
+// A translation law by name (sinusoidal or table), for a floating body's prescribed motion, its keys read through
+// `keys` under `prefix` ("<body>/motion/": type, amplitude, period, phase, rampTime, file, as in constant/wallMotion);
+// file paths relative to caseDir; loadFiles false reads a table's key without its file (a key reference's reader).
 template <int Dim>
-std::unique_ptr<MotionLaw<Dim>> makeTranslationLaw(const Dictionary& d, const std::filesystem::path& caseDir);
+std::unique_ptr<MotionLaw<Dim>> makeTranslationLaw(const Dictionary& d, const std::filesystem::path& caseDir,
+                                                   const KeyReference& keys, const std::string& prefix,
+                                                   bool loadFiles = true);
 
 // The linear components of an irregularWave or focusedWave entry (keys as above; gravity g), with a one-line
 // description; for the paddle law and for tools that compare a run with its paddle's linear theory (waveComponents).

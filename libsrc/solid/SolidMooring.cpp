@@ -41,7 +41,7 @@ std::vector<SolidMooring<Dim>> readSolidMoorings(const Dictionary& solidProperti
         const Dictionary& md = e.dict();
         SolidMooring<Dim> m;
         m.name = e.keyword();
-        m.line = readMooringLine<Dim>(md, gravity);
+        m.line = readMooringLine<Dim>(md, gravity, keys, "moorings/<line>/");
         m.radius = keys.get<double>(md, "moorings/<line>/radius");
         md.checkUnused();
         out.push_back(std::move(m));

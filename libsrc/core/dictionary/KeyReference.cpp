@@ -49,8 +49,26 @@ std::string comment(const KeyDescription& k) {
     if (k.range) c += " (" + k.range->describe() + ")";
     if (k.optional) c += " (optional)";
     if (!k.alternativeTo.empty()) c += " (instead of " + k.alternativeTo + ")";
-    if (!k.onlyWith.empty()) c += " (read with type " + k.onlyWith + ")";  // space-separated types
+    if (!k.onlyWith.empty()) {  // space-separated types, or key=value conditions on another sibling
+        std::string with = k.onlyWith;
+        std::replace(with.begin(), with.end(), '=', ' ');
+        c += std::string(" (read with ") + (k.onlyWith.find('=') == std::string::npos ? "type " : "") + with + ")";
+    }
     return c;
+}
+
+// Does a key read only with `onlyWith` apply where the sibling `type` is shown as `type` and the other siblings at
+// their shown values (`valueOf`)? Each word of onlyWith is a type, or a condition key=value on a sibling (a key
+// read only when, say, `pretension yes`).
+bool applies(const std::string& onlyWith, const std::string& type,
+             const std::function<std::string(const std::string&)>& valueOf) {
+    if (onlyWith.empty()) return true;
+    std::istringstream words(onlyWith);
+    for (std::string w; words >> w;) {
+        const std::size_t eq = w.find('=');
+        if (eq == std::string::npos ? w == type : valueOf(w.substr(0, eq)) == w.substr(eq + 1)) return true;
+    }
+    return false;
 }
 
 // `text` split into lines of at most `width` characters at spaces.
@@ -182,6 +200,7 @@ std::string KeyReference::shownType(const std::string& prefix, bool withOptional
         if (k.onlyWith.empty() || k.name.compare(0, prefix.size(), prefix) != 0 ||
             k.name.find('/', prefix.size()) != std::string::npos)
             continue;
+        if (k.onlyWith.find('=') != std::string::npos) continue;  // a condition on another key, not a type
         const std::string first = k.onlyWith.substr(0, k.onlyWith.find(' '));
         if ((" " + k.onlyWith + " ").find(" " + type + " ") == std::string::npos) return first;
     }
@@ -200,8 +219,12 @@ void KeyReference::writeKeys(std::ostream& os, const std::string& prefix, const 
             os << indent << "// " << name << ": " << k.meaning << " (instead of " << k.aliasOf << ")\n";
             continue;
         }
-        const bool applies = k.onlyWith.empty() || (" " + k.onlyWith + " ").find(" " + type + " ") != std::string::npos;
-        const bool commented = !k.alternativeTo.empty() || (k.optional && !withOptional) || !applies;
+        const bool here = applies(k.onlyWith, type, [&](const std::string& sibling) {
+            for (const KeyDescription& s : keys)
+                if (s.name == prefix + sibling) return s.fallback.empty() ? s.example : s.fallback;
+            return std::string();
+        });
+        const bool commented = !k.alternativeTo.empty() || (k.optional && !withOptional) || !here;
         const std::string lead = indent + (commented ? "// " : "");
         const bool dictionary = k.type == "dictionary";  // its braces on the lines below, as OpenFOAM writes them
         const std::string value = name == "type" && !type.empty() ? type : k.fallback.empty() ? k.example : k.fallback;

@@ -3,13 +3,294 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "core/Error.hpp"
 #include "core/dictionary/Dictionary.hpp"
+#include "core/dictionary/KeyReference.hpp"
 #include "fluid/rigid/MooringLine.hpp"
 
 namespace op {
+
+namespace {
+
+void readRigidBodiesKeys(const Dictionary& rigidBodies);  // every body as the solver reads it (the reference's reader)
+
+// constant/rigidBodies' keys, read through these descriptions by readBodySettings (one entry per body).
+const KeyReference& rigidBodiesKeys() {
+    static const KeyReference& reference = []() -> const KeyReference& {
+        const std::string spring = "springDashpot";
+        std::vector<KeyDescription> keys{
+            {.name = "<body>",
+             .type = "dictionary",
+             .example = "box",
+             .meaning = "one rigid body made of a wall region's particles; its name is yours (the rigidBodies "
+                        "function object, a restart's uniform/rigidBodies)"},
+            {.name = "<body>/region",
+             .type = "word",
+             .example = "box",
+             .meaning = "the wall region (kind wall in genParticlesDict) the body is made of; one body per region"},
+            {.name = "<body>/density",
+             .type = "scalar",
+             .example = "500",
+             .range = greaterThan(0),
+             .units = "kg/m^3",
+             .meaning = "the body's density over its particles' volume (the fluid sees the particles with its own "
+                        "mass: the density enters the body's mass and inertia only)"},
+            {.name = "<body>/mass",
+             .type = "scalar",
+             .example = "12.5",
+             .range = greaterThan(0),
+             .units = "kg",
+             .meaning = "the body's mass (2D: per metre of span)",
+             .alternativeTo = "density"},
+            {.name = "<body>/centreOfMass",
+             .type = "vector",
+             .example = "(3 0.27)",
+             .units = "m",
+             .meaning = "default: the particles' centroid",
+             .optional = true},
+            {.name = "<body>/inertia",
+             .type = "scalar or tensor",
+             .example = "0.05",
+             .units = "kg m^2",
+             .meaning = "about the centre of mass: a scalar in 2D (per metre of span), a tensor (xx xy xz yx ... zz) "
+                        "in 3D; default: the particles' own, each a cube of its volume (a solid block's continuum "
+                        "value)",
+             .optional = true},
+            {.name = "<body>/velocity",
+             .type = "vector",
+             .example = "(0 0)",
+             .units = "m/s",
+             .meaning = "the velocity at the start (default: at rest)",
+             .optional = true},
+            {.name = "<body>/fixed",
+             .type = "switch",
+             .fallback = "no",
+             .meaning = "held in place (the fluid force on it is still measured)"},
+            {.name = "<body>/fixedAxes",
+             .type = "list",
+             .fallback = "()",
+             .meaning = "translation locked along these axes (x y, and z in 3D)"},
+            {.name = "<body>/fixedRotation", .type = "switch", .fallback = "no", .meaning = "the body does not turn"},
+            {.name = "<body>/motion",
+             .type = "dictionary",
+             .meaning = "a prescribed translation (no rotation) instead of a free body: a forced-oscillation test; "
+                        "the fluid force is still measured; not with fixed",
+             .optional = true},
+            {.name = "<body>/motion/type",
+             .type = "word",
+             .example = "sinusoidal",
+             .choices = {"sinusoidal", "table"},
+             .meaning = "sinusoidal: x = x0 + A sin(omega t + phase), ramped in; table: displacements from a file"},
+            {.name = "<body>/motion/amplitude",
+             .type = "vector",
+             .example = "(0 0.01)",
+             .units = "m",
+             .meaning = "the displacement's amplitude A",
+             .onlyWith = "sinusoidal"},
+            {.name = "<body>/motion/period",
+             .type = "scalar",
+             .example = "0.5",
+             .range = greaterThan(0),
+             .units = "s",
+             .meaning = "the period",
+             .onlyWith = "sinusoidal"},
+            {.name = "<body>/motion/phase",
+             .type = "scalar",
+             .fallback = "0",
+             .units = "rad",
+             .meaning = "the phase at t = 0",
+             .onlyWith = "sinusoidal"},
+            {.name = "<body>/motion/rampTime",
+             .type = "scalar",
+             .fallback = "0",
+             .range = atLeast(0),
+             .units = "s",
+             .meaning = "the motion ramps in as 0.5 (1 - cos(pi t / rampTime)); 0: no ramp",
+             .onlyWith = "sinusoidal"},
+            {.name = "<body>/motion/file",
+             .type = "word",
+             .example = "\"constant/bodyMotion.csv\"",
+             .meaning = "rows t dx dy [dz], times increasing, at least two; linear in between; relative to the case",
+             .onlyWith = "table"},
+            {.name = "<body>/contact",
+             .type = "dictionary",
+             .meaning = "contact with the other walls and bodies (BodyContact.hpp): a spring-dashpot between the "
+                        "body's particles and theirs, with Coulomb friction; on with its defaults when absent",
+             .optional = true},
+            {.name = "<body>/contact/type",
+             .type = "word",
+             .fallback = "springDashpot",
+             .choices = {"springDashpot", "none"},
+             .meaning = "none: the body may pass through walls"},
+            {.name = "<body>/contact/stiffness",
+             .type = "scalar or auto",
+             .fallback = "auto",
+             .units = "N/m",
+             .meaning = "the spring per particle pair; auto: 100 M max(g, 9.81) / (dx N_face), which holds the "
+                        "body's weight with a small overlap",
+             .onlyWith = spring},
+            {.name = "<body>/contact/restitution",
+             .type = "scalar",
+             .fallback = "0.5",
+             .range = between(0, 1),
+             .units = "-",
+             .meaning = "the rebound speed over the impact speed, which sets the dashpot",
+             .onlyWith = spring},
+            {.name = "<body>/contact/distance",
+             .type = "scalar",
+             .example = "0.01",
+             .range = greaterThan(0),
+             .units = "m",
+             .meaning = "the particles touch within this distance (default: the particle spacing)",
+             .optional = true,
+             .onlyWith = spring},
+            {.name = "<body>/contact/friction",
+             .type = "scalar",
+             .fallback = "0.3",
+             .range = atLeast(0),
+             .units = "-",
+             .meaning = "Coulomb's friction coefficient",
+             .onlyWith = spring},
+            {.name = "<body>/contact/slipSpeed",
+             .type = "scalar",
+             .fallback = "0.01",
+             .range = greaterThan(0),
+             .units = "m/s",
+             .meaning = "below this sliding speed the friction is viscous (regularised Coulomb)",
+             .onlyWith = spring},
+            {.name = "<body>/wallAcceleration",
+             .type = "word",
+             .fallback = "implicit",
+             .choices = {"implicit", "zero"},
+             .meaning = "implicit: the body's acceleration in its Adami wall pressure, solved with its motion (an "
+                        "added-mass matrix: stable however light the body); zero: left out (the earlier treatment)"},
+            {.name = "<body>/pretension",
+             .type = "switch",
+             .fallback = "no",
+             .meaning = "yes: the lines' rest lengths set so that they balance the body's net load at the start "
+                        "(its static equilibrium) instead of untensioned lines"},
+            {.name = "<body>/pretensionOffset",
+             .type = "vector",
+             .example = "(0.01 0)",
+             .units = "m",
+             .meaning = "the equilibrium is the start shifted by this: the body starts displaced from it (a free-"
+                        "decay test)",
+             .optional = true,
+             .onlyWith = "pretension=yes"},
+            {.name = "<body>/moorings",
+             .type = "dictionary",
+             .meaning = "mooring lines on the body, each a sub-dictionary named as you like",
+             .optional = true},
+            {.name = "<body>/moorings/<line>",
+             .type = "dictionary",
+             .example = "left",
+             .meaning = "one line (fairlead: a world point at the start, where the line holds the body)"},
+        };
+        for (KeyDescription& k : mooringLineKeys("<body>/moorings/<line>/")) keys.push_back(std::move(k));
+        return KeyReference::add({
+            .name = "rigidBodies",
+            .file = "constant/rigidBodies",
+            .summary = "Floating and forced rigid bodies made of wall particles, with their moorings and contact",
+            .usedBy = {"deltaSphFluid", "fsiCoupled"},
+            .keys = std::move(keys),
+            .reader = readRigidBodiesKeys,
+        });
+    }();
+    return reference;
+}
+
+const bool rigidBodiesDescribed = (rigidBodiesKeys(), true);
+
+const std::string at = "<body>/";
+
+// A body's settings as constant/rigidBodies gives them; what is absent is computed from the particles.
+template <int Dim>
+struct BodySettings {
+    std::string region;
+    std::optional<double> mass, density;
+    std::optional<Vec<Dim>> centre, velocity, pretensionOffset;
+    std::optional<typename RotationTraits<Dim>::Inertia> inertia;
+    bool fixed = false, fixedRotation = false, pretension = false, implicitWall = true;
+    std::vector<std::string> fixedAxes;
+    std::unique_ptr<MotionLaw<Dim>> motion;
+    bool contact = true;
+    double restitution = 0.5, friction = 0.3, slipSpeed = 0.01;
+    std::optional<double> contactDistance, contactStiffness;  // default: the spacing; automatic
+    std::vector<MooringLine<Dim>> lines;
+};
+
+// Reads one body's keys through rigidBodiesKeys; loadFiles false: a motion table's key without its file.
+template <int Dim>
+BodySettings<Dim> readBodySettings(const Dictionary& d, const Vec<Dim>& gravity, const std::filesystem::path& caseDir,
+                                   bool loadFiles) {
+    const KeyReference& keys = rigidBodiesKeys();
+    BodySettings<Dim> b;
+    b.region = keys.get<std::string>(d, at + "region");
+    if (d.found("mass"))
+        b.mass = keys.require<double>(d, at + "mass", greaterThan(0));
+    else
+        b.density = keys.get<double>(d, at + "density");
+    if (d.found("centreOfMass")) b.centre = keys.require<Vec<Dim>>(d, at + "centreOfMass", {});
+    if (d.found("inertia")) {
+        if constexpr (Dim == 2)
+            b.inertia = keys.require<double>(d, at + "inertia", greaterThan(0));
+        else {
+            (void)keys.key(at + "inertia");
+            b.inertia = d.get<Eigen::Matrix3d>("inertia");
+        }
+    }
+    if (d.found("velocity")) b.velocity = keys.require<Vec<Dim>>(d, at + "velocity", {});
+    b.fixed = keys.get<bool>(d, at + "fixed");
+    b.fixedAxes = keys.get<std::vector<std::string>>(d, at + "fixedAxes");
+    b.fixedRotation = keys.get<bool>(d, at + "fixedRotation");
+    if (const Dictionary* md = keys.subDictPtr(d, at + "motion")) {
+        if (b.fixed) d.failAt("motion", "a body is either fixed or follows a prescribed motion, not both");
+        b.motion = makeTranslationLaw<Dim>(*md, caseDir, keys, at + "motion/", loadFiles);
+    }
+    const Dictionary* cd = keys.subDictPtr(d, at + "contact");
+    b.contact = !cd || keys.choice(*cd, at + "contact/type") == "springDashpot";
+    if (cd && b.contact) {
+        b.restitution = keys.get<double>(*cd, at + "contact/restitution");
+        if (cd->found("distance"))
+            b.contactDistance = keys.require<double>(*cd, at + "contact/distance", greaterThan(0));
+        b.friction = keys.get<double>(*cd, at + "contact/friction");
+        b.slipSpeed = keys.get<double>(*cd, at + "contact/slipSpeed");
+        const Entry* k = cd->findEntry("stiffness");
+        if (k && !k->startsWithWord("auto"))
+            b.contactStiffness = keys.require<double>(*cd, at + "contact/stiffness", greaterThan(0));
+        else
+            keys.markUsed(*cd, at + "contact/stiffness");
+    }
+    if (cd) cd->checkUnused();
+    b.implicitWall = keys.choice(d, at + "wallAcceleration") == "implicit";
+    b.pretension = keys.get<bool>(d, at + "pretension");
+    if (d.found("pretensionOffset")) {
+        if (!b.pretension) d.failAt("pretensionOffset", "pretensionOffset needs pretension yes");
+        b.pretensionOffset = keys.require<Vec<Dim>>(d, at + "pretensionOffset", {});
+    }
+    if (const Dictionary* moorings = keys.subDictPtr(d, at + "moorings")) {
+        for (const auto& me : moorings->entries()) {
+            if (!me.isDict()) moorings->failAt(me.keyword(), "each mooring line is a dictionary { anchor ...; }");
+            moorings->markUsed(me.keyword());
+            b.lines.push_back(readMooringLine<Dim>(me.dict(), gravity, keys, at + "moorings/<line>/"));
+            me.dict().checkUnused();
+        }
+    }
+    d.checkUnused();
+    return b;
+}
+
+void readRigidBodiesKeys(const Dictionary& rigidBodies) {
+    for (const auto& e : rigidBodies.entries()) {
+        rigidBodies.markUsed(e.keyword());
+        (void)readBodySettings<2>(e.dict(), Vec<2>(0, -9.81), {}, false);
+    }
+}
+
+}  // namespace
 
 template <int Dim>
 FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, ParticleSet<Dim>& particles,
@@ -38,6 +319,7 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
         if (!e.isDict()) dict.failAt(e.keyword(), "each floating body is a dictionary { region ...; density ...; }");
         dict.markUsed(e.keyword());
         const Dictionary& d = e.dict();
+        BodySettings<Dim> settings = readBodySettings<Dim>(d, gravity, caseDir, true);
         Body body;
         body.rb.name = e.keyword();
         body.region = d.getChoice("region", regionNames);
@@ -63,11 +345,9 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
         for (std::size_t i : members) V += volume(i), c += volume(i) * particles.position(i), ++body.particles;
         if (body.particles == 0) d.failAt("region", "region '" + body.region + "' has no particles");
         c /= V;
-        const bool hasMass = d.found("mass");
-        const double density =
-            hasMass ? d.get<double>("mass", greaterThan(0)) / V : d.get<double>("density", greaterThan(0));
+        const double density = settings.mass ? *settings.mass / V : *settings.density;
         body.rb.mass = density * V;
-        body.rb.centre = d.found("centreOfMass") ? d.get<Vec<Dim>>("centreOfMass") : c;
+        body.rb.centre = settings.centre.value_or(c);
         typename RotationTraits<Dim>::Inertia I{};
         if constexpr (Dim == 3) I.setZero();
         for (std::size_t i : members) {
@@ -82,73 +362,49 @@ FloatingBodies<Dim>::FloatingBodies(const std::filesystem::path& caseDir, Partic
             else
                 I += m * ((s.squaredNorm() + a2 / 6) * Eigen::Matrix3d::Identity() - s * s.transpose());
         }
-        body.rb.inertia = I;
-        if (d.found("inertia")) {
-            if constexpr (Dim == 2)
-                body.rb.inertia = d.get<double>("inertia", greaterThan(0));
-            else
-                body.rb.inertia = d.get<Eigen::Matrix3d>("inertia");
-        }
-        body.rb.velocity = d.found("velocity") ? d.get<Vec<Dim>>("velocity") : Vec<Dim>::Zero();
-        const bool fixed = d.getOrDefault<bool>("fixed", false);
-        for (const auto& axis : d.getOrDefault<std::vector<std::string>>("fixedAxes", {})) {
+        body.rb.inertia = settings.inertia.value_or(I);
+        body.rb.velocity = settings.velocity.value_or(Vec<Dim>::Zero());
+        const bool fixed = settings.fixed;
+        for (const auto& axis : settings.fixedAxes) {
             const auto it = std::find(axisNames.begin(), axisNames.end(), axis);
             if (it == axisNames.end())
                 d.failAt("fixedAxes", "unknown axis '" + axis + "' (valid: x y" + (Dim == 3 ? " z)" : ")"));
             body.rb.translationFixed[static_cast<std::size_t>(it - axisNames.begin())] = true;
         }
         if (fixed) body.rb.translationFixed.fill(true);
-        body.rb.rotationFixed = fixed || d.getOrDefault<bool>("fixedRotation", false);
-        if (const Dictionary* md = d.subDictPtr("motion")) {
-            if (fixed) d.failAt("motion", "a body is either fixed or follows a prescribed motion, not both");
-            body.motion = makeTranslationLaw<Dim>(*md, caseDir);
+        body.rb.rotationFixed = fixed || settings.fixedRotation;
+        if (settings.motion) {
+            body.motion = std::move(settings.motion);
             body.motionOrigin = body.rb.centre;
             body.rb.translationFixed.fill(true);  // the integrators leave it to the law
             body.rb.rotationFixed = true;
         }
-        const Dictionary* cd = d.subDictPtr("contact");
-        if (!cd || cd->getChoice("type", {"springDashpot", "none"}, "springDashpot") == "springDashpot") {
-            const double restitution = cd ? cd->getOrDefault<double>("restitution", 0.5, between(0, 1)) : 0.5;
-            const double distance = cd ? cd->getOrDefault<double>("distance", spacing, greaterThan(0)) : spacing;
+        if (settings.contact) {
+            const double distance = settings.contactDistance.value_or(spacing);
             body.contact = BodyContact<Dim>::automatic(body.rb.mass, body.particles, spacing, gravity.norm(),
-                                                       restitution, distance);
-            body.contact.friction = cd ? cd->getOrDefault<double>("friction", 0.3, atLeast(0)) : 0.3;
-            body.contact.slipSpeed = cd ? cd->getOrDefault<double>("slipSpeed", 0.01, greaterThan(0)) : 0.01;
-            const Entry* k = cd ? cd->findEntry("stiffness") : nullptr;
-            if (k && !k->startsWithWord("auto")) {
-                body.contact.stiffness = cd->get<double>("stiffness", greaterThan(0));
+                                                       settings.restitution, distance);
+            body.contact.friction = settings.friction;
+            body.contact.slipSpeed = settings.slipSpeed;
+            if (settings.contactStiffness) {
+                body.contact.stiffness = *settings.contactStiffness;
                 body.contact.damping = BodyContact<Dim>::dampingFor(
                     body.contact.stiffness, body.rb.mass / BodyContact<Dim>::faceParticles(body.particles),
-                    restitution);
-            } else if (cd) {
-                cd->markUsed("stiffness");
+                    settings.restitution);
             }
         }
-        if (cd) cd->checkUnused();
-        body.implicitWall = d.getChoice("wallAcceleration", {"implicit", "zero"}, "implicit") == "implicit";
-        body.pretension = d.getOrDefault<bool>("pretension", false);
-        if (d.found("pretensionOffset")) {
-            if (!body.pretension) d.failAt("pretensionOffset", "pretensionOffset needs pretension yes");
-            body.pretensionOffset = d.get<Vec<Dim>>("pretensionOffset");
-        }
-        if (const Dictionary* moorings = d.subDictPtr("moorings")) {
-            for (const auto& me : moorings->entries()) {
-                if (!me.isDict()) moorings->failAt(me.keyword(), "each mooring line is a dictionary { anchor ...; }");
-                moorings->markUsed(me.keyword());
-                const Dictionary& md = me.dict();
-                MooringLine<Dim> line = readMooringLine<Dim>(md, gravity);
-                md.checkUnused();
-                // Body frame = world frame at the start, from the body's centre.
-                if (line.catenary) {
-                    line.hangingLine.fairlead = line.fairlead - body.rb.centre;
-                    body.catenaries.push_back(line.hangingLine);
-                } else {
-                    line.spring.fairlead = line.fairlead - body.rb.centre;
-                    body.moorings.push_back(line.spring);
-                }
+        body.implicitWall = settings.implicitWall;
+        body.pretension = settings.pretension;
+        body.pretensionOffset = settings.pretensionOffset.value_or(Vec<Dim>::Zero());
+        for (MooringLine<Dim>& line : settings.lines) {
+            // Body frame = world frame at the start, from the body's centre.
+            if (line.catenary) {
+                line.hangingLine.fairlead = line.fairlead - body.rb.centre;
+                body.catenaries.push_back(line.hangingLine);
+            } else {
+                line.spring.fairlead = line.fairlead - body.rb.centre;
+                body.moorings.push_back(line.spring);
             }
         }
-        d.checkUnused();
         body.regionIndex = index;
         bodyOfRegion_[static_cast<std::size_t>(index)] = static_cast<int>(bodies_.size());
         updateAccelerations(body);

@@ -6,17 +6,8 @@
 //            damping 0; tensionOnly yes; }                                        // MooringSpring.hpp
 //   <name> { type catenary; anchor (2 0); fairlead (0.65 0.3); length 1.6; weight 20; EA 1e6; seabed yes; }
 //                                                                                // CatenaryLine.hpp
-//   type        linearSpring (default) or catenary
-//   anchor      world point [m]
-//   fairlead    world point at the start [m]: where the line holds the body
-//   stiffness   k [N/m; 2D: N/m per metre of span] (linearSpring)
-//   restLength  L0 [m], default the start length |fairlead - anchor| (linearSpring)
-//   damping     c [N s/m] along the line, default 0 (linearSpring)
-//   tensionOnly yes (default): the line goes slack instead of pushing (linearSpring)
-//   length      unstretched length L [m] (catenary)
-//   weight      submerged weight per metre w [N/m; 2D per metre of span too] (catenary; needs constant/g)
-//   EA          axial stiffness [N; 2D per metre of span] (catenary)
-//   seabed      yes (default): the anchor lies on a seabed the line can rest on (catenary)
+// The keys are described once, in mooringLineKeys below (deltaSphFluid -doc rigidBodies, sphSolidFoam -doc
+// solidProperties), and read through that description.
 // The caller reads its own keys of the same dictionary and calls checkUnused.
 #include "core/Error.hpp"
 #include "core/dictionary/KeyReference.hpp"
@@ -42,7 +33,7 @@ struct MooringLine {
 };
 
 // The line's keys as a key reference describes them, under `prefix` ("moorings/<line>/"); readMooringLine reads
-// them with these defaults and ranges (the rigid bodies' reference is still to come).
+// them through that reference.
 inline std::vector<KeyDescription> mooringLineKeys(const std::string& prefix) {
     const std::string spring = "linearSpring", catenary = "catenary";
     return {
@@ -114,12 +105,14 @@ inline std::vector<KeyDescription> mooringLineKeys(const std::string& prefix) {
     };
 }
 
+// Reads a line's keys through `keys`, which describes them under `prefix` (mooringLineKeys(prefix)).
 template <int Dim>
-MooringLine<Dim> readMooringLine(const Dictionary& md, const Vec<Dim>& gravity) {
+MooringLine<Dim> readMooringLine(const Dictionary& md, const Vec<Dim>& gravity, const KeyReference& keys,
+                                 const std::string& prefix) {
     MooringLine<Dim> line;
-    line.catenary = md.getChoice("type", {"linearSpring", "catenary"}, "linearSpring") == "catenary";
-    const Vec<Dim> anchor = md.get<Vec<Dim>>("anchor");
-    line.fairlead = md.get<Vec<Dim>>("fairlead");
+    line.catenary = keys.choice(md, prefix + "type") == "catenary";
+    const Vec<Dim> anchor = keys.get<Vec<Dim>>(md, prefix + "anchor");
+    line.fairlead = keys.get<Vec<Dim>>(md, prefix + "fairlead");
     if (line.catenary) {
         if (gravity.norm() == 0)
             md.failAt("type", "a catenary line hangs under gravity, and there is none here (constant/g is zero, or "
@@ -127,19 +120,20 @@ MooringLine<Dim> readMooringLine(const Dictionary& md, const Vec<Dim>& gravity) 
         CatenaryLine<Dim>& c = line.hangingLine;
         c.anchor = anchor;
         c.fairlead = line.fairlead;
-        c.length = md.get<double>("length", greaterThan(0));
-        c.weight = md.get<double>("weight", greaterThan(0));
-        c.EA = md.get<double>("EA", greaterThan(0));
-        c.seabed = md.getOrDefault<bool>("seabed", true);
+        c.length = keys.get<double>(md, prefix + "length");
+        c.weight = keys.get<double>(md, prefix + "weight");
+        c.EA = keys.get<double>(md, prefix + "EA");
+        c.seabed = keys.get<bool>(md, prefix + "seabed");
         c.up = -gravity.normalized();
     } else {
         MooringSpring<Dim>& s = line.spring;
         s.anchor = anchor;
         s.fairlead = line.fairlead;
-        s.stiffness = md.get<double>("stiffness", greaterThan(0));
-        s.restLength = md.getOrDefault<double>("restLength", (line.fairlead - anchor).norm(), atLeast(0));
-        s.damping = md.getOrDefault<double>("damping", 0.0, atLeast(0));
-        s.tensionOnly = md.getOrDefault<bool>("tensionOnly", true);
+        s.stiffness = keys.get<double>(md, prefix + "stiffness");
+        s.restLength = md.found("restLength") ? keys.require<double>(md, prefix + "restLength", atLeast(0))
+                                              : (line.fairlead - anchor).norm();
+        s.damping = keys.get<double>(md, prefix + "damping");
+        s.tensionOnly = keys.get<bool>(md, prefix + "tensionOnly");
     }
     return line;
 }

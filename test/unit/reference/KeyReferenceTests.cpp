@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/dictionary/KeyReference.hpp"
 #include "core/time/Time.hpp"
@@ -45,6 +47,55 @@ void requested(const op::Dictionary& d, const std::string& prefix, std::set<std:
     }
 }
 
+// The (sibling, value) conditions of a key read only with some settings: onlyWith's types are conditions on the
+// sibling `type`, its key=value words on other siblings.
+std::vector<std::pair<std::string, std::string>> conditions(const std::string& onlyWith) {
+    std::vector<std::pair<std::string, std::string>> result;
+    std::istringstream words(onlyWith);
+    for (std::string w; words >> w;) {
+        const std::size_t eq = w.find('=');
+        result.emplace_back(eq == std::string::npos ? "type" : w.substr(0, eq),
+                            eq == std::string::npos ? w : w.substr(eq + 1));
+    }
+    return result;
+}
+
+// The dictionaries the test reads: the annotated file without and with the optional parts, and, for each setting
+// that some keys are read only with (a sub-dictionary's `type`, or a condition such as `pretension yes`), one more
+// per value those keys name: the setting at that value, its keys shown and the keys of its other values left out,
+// so that each is read by its own reader.
+std::vector<std::pair<std::string, std::string>> variants(const op::KeyReference& r) {
+    std::vector<std::pair<std::string, std::string>> result{
+        {"without the optional sub-dictionaries", r.annotated(false)},
+        {"with the optional sub-dictionaries", r.annotated(true)}};
+    std::set<std::pair<std::string, std::string>> settings;  // (the setting's path, a value)
+    for (const op::KeyDescription& k : r.keys)
+        for (const auto& [sibling, value] : conditions(k.onlyWith))
+            settings.emplace(k.name.substr(0, k.name.rfind('/') + 1) + sibling, value);
+    for (const auto& [setting, value] : settings) {
+        const std::string prefix = setting.substr(0, setting.rfind('/') + 1);
+        const std::string sibling = setting.substr(prefix.size());
+        op::KeyReference v = r;
+        auto directlyUnder = [&](const op::KeyDescription& k) {
+            return k.name.size() > prefix.size() && k.name.compare(0, prefix.size(), prefix) == 0 &&
+                   k.name.find('/', prefix.size()) == std::string::npos;
+        };
+        auto on = [&](const op::KeyDescription& k, bool withValue) {
+            const auto cs = conditions(k.onlyWith);
+            return std::any_of(cs.begin(), cs.end(),
+                               [&](const auto& c) { return c.first == sibling && (!withValue || c.second == value); });
+        };
+        std::erase_if(v.keys,
+                      [&](const op::KeyDescription& k) { return directlyUnder(k) && on(k, false) && !on(k, true); });
+        for (op::KeyDescription& k : v.keys) {
+            if (directlyUnder(k) && on(k, true)) k.onlyWith.clear();
+            if (k.name == setting) (k.fallback.empty() ? k.example : k.fallback) = value;
+        }
+        result.emplace_back("with " + setting + " " + value, v.annotated(true));
+    }
+    return result;
+}
+
 const op::KeyReference example{
     .name = "exampleDict",
     .file = "constant/exampleDict",
@@ -68,9 +119,9 @@ TEST_CASE("every described key is read by its reader, and the reader asks for no
         INFO("key reference " << r->name);
         REQUIRE(r->reader);
         std::set<std::string> asked;
-        for (bool withOptional : {false, true}) {  // the optional sub-dictionaries absent, then present
-            INFO((withOptional ? "with" : "without") << " the optional sub-dictionaries");
-            const op::Dictionary d = op::Dictionary::fromString(r->annotated(withOptional), r->file);
+        for (const auto& [variant, text] : variants(*r)) {
+            INFO(variant);
+            const op::Dictionary d = op::Dictionary::fromString(text, r->file);
             REQUIRE_NOTHROW(r->reader(d));
             std::set<std::string> here;
             requested(d, "", here);
