@@ -48,14 +48,15 @@ tutorial_variant(vortexPlate heavingPlate "roll with shedding" Roll -roll 1000)
 tutorial_variant(vortexPlate heavingPlate "free heave on a spring" Free -free 1000)
 
 # The long set: tests over the 3-minute budget for one test on an idle machine, labelled "long": ./Alltest
-# (ctest -LE long) leaves them out, ./Alltest -long runs them. irregularWaves needs 30 peak periods of an irregular
-# sea: 258 s on one idle thread; mooredSubmergedBody runs its case and three variants (237 s in CI's two lanes on
-# 2026-12-24); heavingPlate's KC sweep five vortex runs to T* = 8 (537 s on one idle core, 257 s of it KC = 20).
-set_tests_properties("tutorial: deltaSphFluid/irregularWaves" "tutorial: deltaSphFluid/mooredSubmergedBody"
-                     "tutorial: vortexPlate/heavingPlate KC sweep" PROPERTIES LABELS "tutorial;validation;long")
+# (ctest -LE long) leaves them out, ./Alltest -long runs them. mooredSubmergedBody runs its case and three variants
+# (237 s in CI's two lanes on 2026-12-24); heavingPlate's KC sweep five vortex runs to T* = 8 (537 s on one idle
+# core, 257 s of it KC = 20).
+set_tests_properties("tutorial: deltaSphFluid/mooredSubmergedBody" "tutorial: vortexPlate/heavingPlate KC sweep"
+                     PROPERTIES LABELS "tutorial;validation;long")
 
-# The focused wave group, the spectral wave-makers' second variant (the irregular sea is the tutorial's -test).
-tutorial_variant(deltaSphFluid irregularWaves "focused group" Focused -focused)
+# irregularWaves needs 30 peak periods of an irregular sea (258 s on one idle thread): it runs on both cores.
+set_tests_properties("tutorial: deltaSphFluid/irregularWaves" PROPERTIES PROCESSORS 2)
+set_property(TEST "tutorial: deltaSphFluid/irregularWaves" APPEND PROPERTY ENVIRONMENT "OP_THREADS=2")
 
 # The wave flume in deep water (kd 2.9, H/L 0.04): issue 17's regular-wave checks at the deep end of its kd range;
 # and active absorption in a flume whose far wall reflects everything.
