@@ -2,7 +2,63 @@
 
 #include <cmath>
 
+#include "functionObjects/FunctionObjectKeys.hpp"
+
 namespace op {
+
+// The keys ExecutionControl reads below (and FunctionObject and FunctionObjectList read: log, enabled, libs), as
+// each function object's reference describes them.
+std::vector<KeyDescription> functionObjectControlKeys() {
+    const std::vector<std::string> modes{"adjustableRunTime", "none", "outputTime", "runTime", "timeStep", "writeTime"};
+    return {
+        {.name = "<name>/writeControl",
+         .type = "word",
+         .fallback = "timeStep",
+         .choices = modes,
+         .meaning = "when the object acts and writes: every writeInterval steps (timeStep), every writeInterval "
+                    "seconds of simulated time (adjustableRunTime, runTime), at the solver's writes (writeTime, "
+                    "outputTime), or never (none)"},
+        {.name = "<name>/writeInterval",
+         .type = "scalar",
+         .fallback = "1",
+         .meaning = "steps (an integer >= 1) with timeStep; seconds (> 0, then required) with adjustableRunTime "
+                    "and runTime; unused otherwise"},
+        {.name = "<name>/executeControl",
+         .type = "word",
+         .example = "timeStep",
+         .choices = modes,
+         .meaning = "as writeControl (OpenFOAM's name for when an object acts); when given, writeControl and "
+                    "writeInterval are not read",
+         .alternativeTo = "writeControl"},
+        {.name = "<name>/executeInterval",
+         .type = "scalar",
+         .example = "1",
+         .meaning = "as writeInterval, with executeControl",
+         .alternativeTo = "writeInterval"},
+        {.name = "<name>/timeStart",
+         .type = "scalar",
+         .example = "0",
+         .units = "s",
+         .meaning = "the object acts from this time on (default: always)",
+         .optional = true},
+        {.name = "<name>/timeEnd",
+         .type = "scalar",
+         .example = "1",
+         .units = "s",
+         .meaning = "and until this time (default: the end)",
+         .optional = true},
+        {.name = "<name>/log",
+         .type = "switch",
+         .fallback = "no",
+         .meaning = "yes: the object also prints what it writes to the log"},
+        {.name = "<name>/enabled", .type = "switch", .fallback = "yes", .meaning = "no: the object is not built"},
+        {.name = "<name>/libs",
+         .type = "list",
+         .example = "(fieldFunctionObjects)",
+         .meaning = "accepted and ignored (OpenFOAM's libraries): every function object here is built in",
+         .optional = true},
+    };
+}
 
 ExecutionControl::ExecutionControl(const Dictionary& dict, const std::string& prefix, Mode fallback) : mode_(fallback) {
     const std::string controlKey = prefix + "Control", intervalKey = prefix + "Interval";

@@ -4,7 +4,35 @@
 #include <numbers>
 #include <sstream>
 
+#include "functionObjects/FunctionObjectKeys.hpp"
+
 namespace op {
+
+// The keys the constructor below reads, as the reference of an object with a sensor describes them.
+std::vector<KeyDescription> sensorFilterKeys(const std::string& prefix) {
+    return {
+        {.name = prefix + "/type",
+         .type = "word",
+         .example = "movingAverage",
+         .choices = {"none", "firstOrder", "movingAverage"},
+         .meaning = "the sensor's response, applied to every time step's sample: a first-order low-pass (an RC "
+                    "filter), or a causal moving average, as SPH papers filter their pressure sensors"},
+        {.name = prefix + "/cutoffFrequency",
+         .type = "scalar",
+         .example = "100",
+         .range = greaterThan(0),
+         .units = "Hz",
+         .meaning = "the low-pass's -3 dB frequency, 1 / (2 pi tau)",
+         .onlyWith = "firstOrder"},
+        {.name = prefix + "/window",
+         .type = "scalar",
+         .example = "0.01",
+         .range = greaterThan(0),
+         .units = "s",
+         .meaning = "the moving average's length",
+         .onlyWith = "movingAverage"},
+    };
+}
 
 SensorFilter::SensorFilter(const Dictionary& dict, std::size_t nChannels) : n_(nChannels) {
     const std::string type = dict.getChoice("type", {"none", "firstOrder", "movingAverage"});

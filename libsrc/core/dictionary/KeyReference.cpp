@@ -286,5 +286,7 @@ OP_KEY_REFERENCE_INSTANTIATE(Vec3)
 OP_KEY_REFERENCE_INSTANTIATE(std::vector<double>)
 OP_KEY_REFERENCE_INSTANTIATE(std::vector<int>)
 OP_KEY_REFERENCE_INSTANTIATE(std::vector<std::string>)
+OP_KEY_REFERENCE_INSTANTIATE(std::vector<Vec2>)
+OP_KEY_REFERENCE_INSTANTIATE(std::vector<Vec3>)
 
 }  // namespace op

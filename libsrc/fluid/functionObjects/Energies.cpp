@@ -3,8 +3,29 @@
 #include <cmath>
 
 #include "fluid/functionObjects/SceneAccess.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& energiesKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "energies", "The fluid particles' kinetic, potential and compressible energy, their total and the mass",
+        {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/reference",
+          .type = "vector",
+          .example = "(0 0)",
+          .units = "m",
+          .meaning = "the potential energy is -m g . (x - reference); default: relative to its "
+                     "value at the first execution",
+          .optional = true}},
+        constructs<Energies<2>>());
+    return reference;
+}
+
+}  // namespace
 
 double compressibleEnergyPerMass(const EquationOfState& eos, double rho) {
     const double rho0 = eos.rho0, p0 = eos.backgroundPressure;
@@ -22,7 +43,7 @@ double compressibleEnergyPerMass(const EquationOfState& eos, double rho) {
 template <int Dim>
 Energies<Dim>::Energies(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      reference_(dict.getOrDefault<Vec<Dim>>("reference", Vec<Dim>::Zero())),
+      reference_(energiesKeys().getOr<Vec<Dim>>(dict, "<name>/reference", Vec<Dim>::Zero(), {})),
       relative_(!dict.found("reference")) {}
 
 template <int Dim>
@@ -69,6 +90,7 @@ template FluidEnergies fluidEnergies<3>(const FluidScene<3>&, const Vec<3>&, con
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<Energies<2>>("energies") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<Energies<3>>("energies");
+const bool described = (energiesKeys(), true);
 }
 
 }  // namespace op

@@ -4,8 +4,23 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& energyBudgetKeys() {
+    static const KeyReference& reference =
+        addFunctionObjectKeys("energyBudget",
+                              "Where the fluid's released energy went: the walls' work, viscosity, diffusion, damping "
+                              "and shifting (in fsiCoupled the structure's terms too)",
+                              {"deltaSphFluid", "fsiCoupled"}, {}, constructs<FluidEnergyBudget<2>>());
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 FluidEnergyBudget<Dim>::FluidEnergyBudget(const std::string& name, const Dictionary& dict, const Time& time)
@@ -83,6 +98,7 @@ template class FluidEnergyBudget<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<FluidEnergyBudget<2>>("energyBudget") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<FluidEnergyBudget<3>>("energyBudget");
+const bool described = (energyBudgetKeys(), true);
 }
 
 }  // namespace op

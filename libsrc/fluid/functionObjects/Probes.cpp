@@ -6,6 +6,7 @@
 #include "fluid/functionObjects/KernelFunction.hpp"
 #include "fluid/functionObjects/PointGrid.hpp"
 #include "fluid/functionObjects/SceneAccess.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
 
@@ -25,20 +26,72 @@ void sensorAxes(const Vec3& n, Vec3& t1, Vec3& t2) {
 
 }  // namespace
 
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& probesKeys() {
+    static const KeyReference& reference = []() -> const KeyReference& {
+        std::vector<KeyDescription> keys{
+            {.name = "<name>/fields",
+             .type = "list",
+             .example = "(pressure)",
+             .meaning = "the fluid fields to sample (pressure, velocity, density, ...), one file each"},
+            {.name = "<name>/probeLocations",
+             .type = "list",
+             .example = "((1.6 0.05))",
+             .units = "m",
+             .meaning = "the points, ((x y) ...) in 2D, ((x y z) ...) in 3D"},
+            {.name = "<name>/fixedLocations",
+             .type = "switch",
+             .fallback = "yes",
+             .meaning = "OpenFOAM's key: these probes never move (no is refused)"},
+            {.name = "<name>/sensorSize",
+             .type = "scalar",
+             .fallback = "0",
+             .range = atLeast(0),
+             .units = "m",
+             .meaning = "> 0: each probe is the mean over a sensor of this size centred at its point, perpendicular "
+                        "to sensorNormal (a segment in 2D, a square in 3D), like a pressure transducer"},
+            {.name = "<name>/sensorNormal",
+             .type = "vector",
+             .example = "(-1 0)",
+             .meaning = "the sensor's normal (needed with sensorSize)",
+             .optional = true},
+            {.name = "<name>/sensorPoints",
+             .type = "integer",
+             .fallback = "5",
+             .range = between(1, 1000),
+             .meaning = "sample points per side of a sensor"},
+            {.name = "<name>/sensorFilter",
+             .type = "dictionary",
+             .meaning = "a sensor's response, fed every time step; <field>Filtered.dat beside <field>.dat",
+             .optional = true},
+        };
+        for (KeyDescription& k : sensorFilterKeys("<name>/sensorFilter")) keys.push_back(std::move(k));
+        return addFunctionObjectKeys(
+            "probes", "Fluid fields at fixed points or over sensors, by Shepard-normalised kernel interpolation",
+            {"deltaSphFluid", "fsiCoupled"}, std::move(keys), constructs<Probes<2>>());
+    }();
+    return reference;
+}
+
+}  // namespace
+
 template <int Dim>
 Probes<Dim>::Probes(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      fields_(dict.get<std::vector<std::string>>("fields")),
-      locations_(dict.get<std::vector<Vec<Dim>>>("probeLocations")),
-      sensorSize_(dict.getOrDefault<double>("sensorSize", 0.0, atLeast(0))) {
+      fields_(probesKeys().get<std::vector<std::string>>(dict, "<name>/fields")),
+      locations_(probesKeys().get<std::vector<Vec<Dim>>>(dict, "<name>/probeLocations")),
+      sensorSize_(probesKeys().get<double>(dict, "<name>/sensorSize")) {
+    const KeyReference& keys = probesKeys();
     if (fields_.empty()) dict.failAt("fields", "list at least one field");
     if (locations_.empty()) dict.failAt("probeLocations", "list at least one point");
     // OpenFOAM's probes accept it; these probes never move.
-    if (!dict.getOrDefault<bool>("fixedLocations", true))
+    if (!keys.get<bool>(dict, "<name>/fixedLocations"))
         dict.failAt("fixedLocations", "probes are fixed in space; moving probes are not supported");
-    const int perSide = dict.getOrDefault<int>("sensorPoints", 5, between(1, 1000));
-    if (const Dictionary* f = dict.subDictPtr("sensorFilter")) filter_.emplace(*f, 1);
-    sensorNormal_ = dict.getOrDefault<Vec<Dim>>("sensorNormal", Vec<Dim>::Zero());
+    const int perSide = keys.get<int>(dict, "<name>/sensorPoints");
+    if (const Dictionary* f = keys.subDictPtr(dict, "<name>/sensorFilter")) filter_.emplace(*f, 1);
+    sensorNormal_ = keys.getOr<Vec<Dim>>(dict, "<name>/sensorNormal", Vec<Dim>::Zero(), {});
     if (sensorSize_ > 0) {
         if (!dict.found("sensorNormal")) dict.failAt("sensorSize", "a sensor needs its sensorNormal (nx ny[ nz])");
         if (sensorNormal_.norm() == 0) dict.failAt("sensorNormal", "the sensor normal must not be zero");
@@ -163,6 +216,7 @@ template class Probes<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<Probes<2>>("probes") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<Probes<3>>("probes");
+const bool described = (probesKeys(), true);
 }
 
 }  // namespace op

@@ -1,8 +1,22 @@
 #include "fluid/functionObjects/RigidBodies.hpp"
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& rigidBodiesOutputKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "rigidBodies",
+        "Each floating body's position, velocity, rotation and the fluid, mooring and contact forces on it",
+        {"deltaSphFluid", "fsiCoupled"}, {}, constructs<RigidBodies<2>>());
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 void RigidBodies<Dim>::execute(const Time& time, const FluidScene<Dim>& scene) {
@@ -44,6 +58,7 @@ template class RigidBodies<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<RigidBodies<2>>("rigidBodies") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<RigidBodies<3>>("rigidBodies");
+const bool described = (rigidBodiesOutputKeys(), true);
 }
 
 }  // namespace op

@@ -3,19 +3,60 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& surgeFrontKeys() {
+    static const KeyReference& reference =
+        addFunctionObjectKeys("surgeFront", "The leading edge of a surge along the floor (a dam-break front)",
+                              {"deltaSphFluid", "fsiCoupled"},
+                              {{.name = "<name>/direction",
+                                .type = "vector",
+                                .example = "(1 0)",
+                                .meaning = "the way the front goes (default: +x)",
+                                .optional = true},
+                               {.name = "<name>/band",
+                                .type = "scalar",
+                                .example = "0.03",
+                                .range = atLeast(0),
+                                .units = "m",
+                                .meaning = "the particles within this height of the lowest fluid particle are near "
+                                           "the floor (default 2 dx)",
+                                .optional = true},
+                               {.name = "<name>/maxHeight",
+                                .type = "scalar",
+                                .example = "0.02",
+                                .units = "m",
+                                .meaning = "or those at most this high",
+                                .alternativeTo = "band"},
+                               {.name = "<name>/lengthScale",
+                                .type = "scalar",
+                                .example = "0.5",
+                                .range = greaterThan(0),
+                                .units = "m",
+                                .meaning = "the front is also written divided by it (Z/a of the dam-break literature)",
+                                .optional = true}},
+                              constructs<SurgeFront<2>>());
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 SurgeFront<Dim>::SurgeFront(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      direction_(dict.getOrDefault<Vec<Dim>>("direction", Vec<Dim>::Unit(0))) {
+      direction_(surgeFrontKeys().getOr<Vec<Dim>>(dict, "<name>/direction", Vec<Dim>::Unit(0), {})) {
     if (direction_.norm() == 0) dict.failAt("direction", "the direction must not be zero");
     direction_.normalize();
     // Read even when absent, so that a misspelt key is matched to them.
-    const double band = dict.getOrDefault<double>("band", 0.0, atLeast(0));
-    const double maxHeight = dict.getOrDefault<double>("maxHeight", 0.0);
-    const double lengthScale = dict.getOrDefault<double>("lengthScale", 1.0, greaterThan(0));
+    const KeyReference& keys = surgeFrontKeys();
+    const double band = keys.getOr<double>(dict, "<name>/band", 0.0, atLeast(0));
+    const double maxHeight = keys.getOr<double>(dict, "<name>/maxHeight", 0.0, {});
+    const double lengthScale = keys.getOr<double>(dict, "<name>/lengthScale", 1.0, greaterThan(0));
     if (dict.found("band") && dict.found("maxHeight"))
         dict.fail("give band (height above the lowest fluid particle) or maxHeight (absolute), not both");
     if (dict.found("band")) band_ = band;
@@ -62,6 +103,7 @@ template class SurgeFront<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<SurgeFront<2>>("surgeFront") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<SurgeFront<3>>("surgeFront");
+const bool described = (surgeFrontKeys(), true);
 }
 
 }  // namespace op

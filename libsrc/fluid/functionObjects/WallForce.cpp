@@ -5,13 +5,33 @@
 #include "fluid/functionObjects/KernelFunction.hpp"
 #include "fluid/functionObjects/PointGrid.hpp"
 #include "fluid/functionObjects/SceneAccess.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& wallForceKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "wallForce", "The pressure force of the fluid on the wall particles, all or those in a box",
+        {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/region",
+          .type = "list",
+          .example = "((1.5 0) (1.7 0.3))",
+          .units = "m",
+          .meaning = "a box, ((min) (max)): only the wall particles inside it (default: all)",
+          .optional = true}},
+        constructs<WallForce<2>>());
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 WallForce<Dim>::WallForce(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time) {
-    const auto box = dict.getOrDefault<std::vector<Vec<Dim>>>("region", {});
+    const auto box = wallForceKeys().getOr<std::vector<Vec<Dim>>>(dict, "<name>/region", {}, {});
     if (!dict.found("region")) return;
     if (box.size() != 2 || (box[0].array() > box[1].array()).any())
         dict.failAt("region", "a box is two corners ((min) (max)) with min <= max in every coordinate");
@@ -59,6 +79,7 @@ template class WallForce<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<WallForce<2>>("wallForce") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<WallForce<3>>("wallForce");
+const bool described = (wallForceKeys(), true);
 }
 
 }  // namespace op

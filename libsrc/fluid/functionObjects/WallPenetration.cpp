@@ -9,8 +9,33 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& wallPenetrationKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "wallPenetration", "How far fluid particles have got past the wall faces", {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/tolerance",
+          .type = "scalar",
+          .fallback = "0.1",
+          .range = between(0, 2),
+          .units = "dx",
+          .meaning = "the deepest allowed depth past a face, in particle spacings (the walls "
+                     "issue's check)"},
+         {.name = "<name>/stop",
+          .type = "switch",
+          .fallback = "no",
+          .meaning = "yes: a particle deeper than tolerance stops the run with its id, position "
+                     "and depth"}},
+        constructs<WallPenetration<2>>());
+    return reference;
+}
+
+}  // namespace
 
 namespace {
 
@@ -86,8 +111,8 @@ private:
 template <int Dim>
 WallPenetration<Dim>::WallPenetration(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      tolerance_(dict.getOrDefault<double>("tolerance", 0.1, between(0, 2))),
-      stop_(dict.getOrDefault<bool>("stop", false)) {}
+      tolerance_(wallPenetrationKeys().get<double>(dict, "<name>/tolerance")),
+      stop_(wallPenetrationKeys().get<bool>(dict, "<name>/stop")) {}
 
 template <int Dim>
 PenetrationSummary WallPenetration<Dim>::measure(const FluidScene<Dim>& scene, double tolerance) {
@@ -143,6 +168,7 @@ template class WallPenetration<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<WallPenetration<2>>("wallPenetration") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<WallPenetration<3>>("wallPenetration");
+const bool described = (wallPenetrationKeys(), true);
 }
 
 }  // namespace op

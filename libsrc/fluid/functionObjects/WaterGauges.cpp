@@ -6,8 +6,32 @@
 #include "fluid/functionObjects/KernelFunction.hpp"
 #include "fluid/functionObjects/PointGrid.hpp"
 #include "fluid/functionObjects/SceneAccess.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& waterGaugesKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "waterGauges", "The free-surface height at vertical lines through gauges", {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/gauges",
+          .type = "list",
+          .example = "(1.5 2.5)",
+          .units = "m",
+          .meaning = "the gauges: horizontal positions, (x0 x1 ...) in 2D, ((x y) ...) in 3D"},
+         {.name = "<name>/points",
+          .type = "list",
+          .example = "((1.5 0) (2.5 0))",
+          .units = "m",
+          .meaning = "full points, the vertical coordinate ignored",
+          .alternativeTo = "gauges"}},
+        constructs<WaterGauges<2>>());
+    return reference;
+}
+
+}  // namespace
 
 namespace {
 
@@ -25,7 +49,7 @@ WaterGauges<Dim>::WaterGauges(const std::string& name, const Dictionary& dict, c
     if (hasGauges == hasPoints)
         dict.fail("give either gauges (the horizontal positions) or points (full points, height ignored)");
     if (hasPoints) {
-        gauges_ = dict.get<std::vector<Vec<Dim>>>("points");
+        gauges_ = waterGaugesKeys().require<std::vector<Vec<Dim>>>(dict, "<name>/points", {});
         if (gauges_.empty()) dict.failAt("points", "list at least one gauge");
     } else
         gauges_ = readGaugePositions<Dim>(dict);
@@ -113,6 +137,7 @@ template class WaterGauges<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<WaterGauges<2>>("waterGauges") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<WaterGauges<3>>("waterGauges");
+const bool described = (waterGaugesKeys(), true);
 }
 
 }  // namespace op

@@ -5,8 +5,58 @@
 #include "fluid/functionObjects/WaterGauges.hpp"
 #include "fluid/waves/LinearWaveTheory.hpp"
 #include "fluid/waves/WaveSeparation.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& waveReflectionKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "waveReflection", "Incident and reflected regular waves, bound and free second harmonics, from a gauge array",
+        {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/gauges",
+          .type = "list",
+          .example = "(1.5 2.5)",
+          .units = "m",
+          .meaning = "the array's gauges, at least two (Mansard and Funke's spacings for three: L/10, and between L/6 "
+                     "and L/3, not L/5 or 3L/10): horizontal positions, (x0 x1 ...) in 2D, ((x y) ...) in 3D"},
+         {.name = "<name>/period",
+          .type = "scalar",
+          .example = "1.2",
+          .range = greaterThan(0),
+          .units = "s",
+          .meaning = "the regular waves' period"},
+         {.name = "<name>/depth",
+          .type = "scalar",
+          .example = "0.4",
+          .range = greaterThan(0),
+          .units = "m",
+          .meaning = "the still-water depth, for the wave numbers"},
+         {.name = "<name>/window",
+          .type = "scalar",
+          .fallback = "4",
+          .range = atLeast(1),
+          .units = "periods",
+          .meaning = "the trailing record each write analyses"},
+         {.name = "<name>/direction",
+          .type = "vector",
+          .example = "(1 0)",
+          .meaning = "the incident waves' way; positions along the array are x . direction "
+                     "(default +x)",
+          .optional = true},
+         {.name = "<name>/sampleInterval",
+          .type = "scalar",
+          .example = "0.03",
+          .units = "s",
+          .meaning = "the surface's sampling interval, in (0, period/8] (default period/40)",
+          .optional = true}},
+        constructs<WaveReflection<2>>());
+    return reference;
+}
+
+}  // namespace
 
 namespace {
 
@@ -23,13 +73,13 @@ double sampleIntervalOf(const Dictionary& dict, double period) {
 template <int Dim>
 WaveReflection<Dim>::WaveReflection(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      period_(dict.getDimensioned("period", dimTime)),
-      depth_(dict.getDimensioned("depth", dimLength)),
-      windowPeriods_(dict.getOrDefault<double>("window", 4.0, atLeast(1))),
+      period_(waveReflectionKeys().getDimensioned(dict, "<name>/period", dimTime)),
+      depth_(waveReflectionKeys().getDimensioned(dict, "<name>/depth", dimLength)),
+      windowPeriods_(waveReflectionKeys().get<double>(dict, "<name>/window")),
       record_(dict, period_ > 0 ? sampleIntervalOf(dict, period_) : 1.0) {
     if (!(period_ > 0)) dict.failAt("period", "the wave period must be > 0 [s]");
     if (!(depth_ > 0)) dict.failAt("depth", "the still-water depth must be > 0 [m]");
-    Vec<Dim> e = dict.getOrDefault<Vec<Dim>>("direction", Vec<Dim>::Unit(0));
+    Vec<Dim> e = waveReflectionKeys().getOr<Vec<Dim>>(dict, "<name>/direction", Vec<Dim>::Unit(0), {});
     e[Dim - 1] = 0;
     if (e.norm() == 0) dict.failAt("direction", "the direction must have a horizontal component");
     e.normalize();
@@ -81,6 +131,7 @@ template class WaveReflection<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<WaveReflection<2>>("waveReflection") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<WaveReflection<3>>("waveReflection");
+const bool described = (waveReflectionKeys(), true);
 }
 
 }  // namespace op

@@ -5,8 +5,43 @@
 #include <fstream>
 
 #include "fluid/functionObjects/WaterGauges.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& waveSpectrumKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "waveSpectrum", "The free surface's spectrum at gauges: Hm0, Tp, Tm01, Tm02 and the smoothed periodogram",
+        {"deltaSphFluid", "fsiCoupled"},
+        {{.name = "<name>/gauges",
+          .type = "list",
+          .example = "(1.5 2.5)",
+          .units = "m",
+          .meaning = "the gauges: horizontal positions, (x0 x1 ...) in 2D, ((x y) ...) in 3D"},
+         {.name = "<name>/analysisStart",
+          .type = "scalar",
+          .fallback = "0",
+          .units = "s",
+          .meaning = "the record starts here (once the sea is in)"},
+         {.name = "<name>/sampleInterval",
+          .type = "scalar",
+          .fallback = "0.02",
+          .range = greaterThan(0),
+          .units = "s",
+          .meaning = "the surface's sampling interval"},
+         {.name = "<name>/bandWidth",
+          .type = "integer",
+          .fallback = "5",
+          .range = between(1, 1000),
+          .meaning = "adjacent frequencies averaged to smooth the periodogram"}},
+        constructs<WaveSpectrum<2>>());
+    return reference;
+}
+
+}  // namespace
 
 SpectrumSummary waveSpectrumOf(const std::vector<double>& t, const std::vector<double>& eta, double dt, int bandWidth) {
     SpectrumSummary s;
@@ -81,9 +116,9 @@ SpectrumSummary waveSpectrumOf(const std::vector<double>& t, const std::vector<d
 template <int Dim>
 WaveSpectrum<Dim>::WaveSpectrum(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<FluidScene<Dim>>(name, dict, time),
-      start_(dict.getDimensionedOrDefault("analysisStart", dimTime, 0.0)),
-      sampleInterval_(dict.getDimensionedOrDefault("sampleInterval", dimTime, 0.02)),
-      bandWidth_(dict.getOrDefault<int>("bandWidth", 5, between(1, 1000))),
+      start_(waveSpectrumKeys().getDimensioned(dict, "<name>/analysisStart", dimTime)),
+      sampleInterval_(waveSpectrumKeys().getDimensioned(dict, "<name>/sampleInterval", dimTime)),
+      bandWidth_(waveSpectrumKeys().get<int>(dict, "<name>/bandWidth")),
       record_(dict, sampleInterval_ > 0 ? sampleInterval_ : 1.0, start_) {
     if (!(sampleInterval_ > 0)) dict.failAt("sampleInterval", "the sampling interval must be > 0 [s]");
 }
@@ -136,6 +171,7 @@ template class WaveSpectrum<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<FluidScene<2>>::add<WaveSpectrum<2>>("waveSpectrum") &&
                         FunctionObjectRegistry<FluidScene<3>>::add<WaveSpectrum<3>>("waveSpectrum");
+const bool described = (waveSpectrumKeys(), true);
 }
 
 }  // namespace op

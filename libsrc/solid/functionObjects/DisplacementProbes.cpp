@@ -5,16 +5,43 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "solid/MaterialPoint.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& displacementProbesKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "displacementProbes",
+        "The displacement of the material points nearest given points (or the mean within a radius)",
+        {"sphSolidFoam", "fsiCoupled"},
+        {{.name = "<name>/points",
+          .type = "list",
+          .example = "((0.5 0.465))",
+          .units = "m",
+          .meaning = "initial positions: each probe follows the solid particle nearest it"},
+         {.name = "<name>/radius",
+          .type = "scalar",
+          .fallback = "0",
+          .range = atLeast(0),
+          .units = "m",
+          .meaning = "> 0: the mean over the particles within this distance of the point at "
+                     "the start"}},
+        constructs<DisplacementProbes<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 DisplacementProbes<Dim>::DisplacementProbes(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<SolidScene<Dim>>(name, dict, time),
       fileName_(dict.fileName()),
-      points_(dict.get<std::vector<Vec<Dim>>>("points")),
-      radius_(dict.getOrDefault<double>("radius", 0.0, atLeast(0))) {
+      points_(displacementProbesKeys().get<std::vector<Vec<Dim>>>(dict, "<name>/points")),
+      radius_(displacementProbesKeys().get<double>(dict, "<name>/radius")) {
     if (points_.empty()) dict.failAt("points", "give at least one point");
 }
 
@@ -85,6 +112,7 @@ namespace {
 const bool registered =
     FunctionObjectRegistry<SolidScene<2>>::add<DisplacementProbes<2>>("displacementProbes") &&
     FunctionObjectRegistry<SolidScene<3>>::add<DisplacementProbes<3>>("displacementProbes");
+const bool described = (displacementProbesKeys(), true);
 }
 
 }  // namespace op

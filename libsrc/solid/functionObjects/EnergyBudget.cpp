@@ -3,9 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "solid/StressField.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& solidEnergyBudgetKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "energyBudget",
+        "The solid's energy budget: kinetic, elastic, plastic, viscous, contact, external work and the residual",
+        {"sphSolidFoam", "fsiCoupled"}, {}, constructs<EnergyBudget<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 EnergyBudget<Dim>::EnergyBudget(const std::string& name, const Dictionary& dict, const Time& time)
@@ -76,6 +90,7 @@ template class EnergyBudget<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<EnergyBudget<2>>("energyBudget") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<EnergyBudget<3>>("energyBudget");
+const bool described = (solidEnergyBudgetKeys(), true);
 }
 
 }  // namespace op

@@ -1,8 +1,21 @@
 #include "solid/functionObjects/MooringTensions.hpp"
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& mooringTensionsKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "mooringTensions", "Each mooring line's tension at its fairlead and the fairlead's position",
+        {"sphSolidFoam", "fsiCoupled"}, {}, constructs<MooringTensions<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 MooringTensions<Dim>::MooringTensions(const std::string& name, const Dictionary& dict, const Time& time)
@@ -44,6 +57,7 @@ template class MooringTensions<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<MooringTensions<2>>("mooringTensions") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<MooringTensions<3>>("mooringTensions");
+const bool described = (mooringTensionsKeys(), true);
 }
 
 }  // namespace op

@@ -1,10 +1,23 @@
 #include "solid/functionObjects/PeakStress.hpp"
 
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "solid/MaterialPoint.hpp"
 #include "solid/StressField.hpp"
 #include "solid/constitutive/MaterialState.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& peakStressKeys() {
+    static const KeyReference& reference =
+        addFunctionObjectKeys("peakStress", "The largest von Mises stress and the material point that carries it",
+                              {"sphSolidFoam", "fsiCoupled"}, {}, constructs<PeakStress<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 void PeakStress<Dim>::execute(const Time& time, const SolidScene<Dim>& scene) {
@@ -36,6 +49,7 @@ template class PeakStress<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<PeakStress<2>>("peakStress") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<PeakStress<3>>("peakStress");
+const bool described = (peakStressKeys(), true);
 }
 
 }  // namespace op

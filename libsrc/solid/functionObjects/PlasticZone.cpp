@@ -3,15 +3,35 @@
 #include <algorithm>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "solid/MaterialPoint.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& plasticZoneKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "plasticZone", "The yielded particles: their count and volume, the largest plastic strain and where",
+        {"sphSolidFoam", "fsiCoupled"},
+        {{.name = "<name>/threshold",
+          .type = "scalar",
+          .fallback = "0",
+          .range = atLeast(0),
+          .units = "-",
+          .meaning = "a particle has yielded once its equivalent plastic strain exceeds this"}},
+        constructs<PlasticZone<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 PlasticZone<Dim>::PlasticZone(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<SolidScene<Dim>>(name, dict, time),
       fileName_(dict.fileName()),
-      threshold_(dict.getOrDefault<double>("threshold", 0.0, atLeast(0))) {}
+      threshold_(plasticZoneKeys().get<double>(dict, "<name>/threshold")) {}
 
 template <int Dim>
 void PlasticZone<Dim>::start(const Time& time, const SolidScene<Dim>& scene) {
@@ -69,6 +89,7 @@ template class PlasticZone<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<PlasticZone<2>>("plasticZone") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<PlasticZone<3>>("plasticZone");
+const bool described = (plasticZoneKeys(), true);
 }
 
 }  // namespace op

@@ -3,14 +3,32 @@
 #include <algorithm>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& reactionForceKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "reactionForce", "The force the constraints of a region exert on the solid (a support's reaction)",
+        {"sphSolidFoam", "fsiCoupled"},
+        {{.name = "<name>/region",
+          .type = "word",
+          .example = "clamp",
+          .meaning = "the constrained region (genParticlesDict's regions) whose reaction is summed"}},
+        constructs<ReactionForce<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 ReactionForce<Dim>::ReactionForce(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<SolidScene<Dim>>(name, dict, time),
       fileName_(dict.fileName()),
-      region_(dict.get<std::string>("region")) {}
+      region_(reactionForceKeys().get<std::string>(dict, "<name>/region")) {}
 
 template <int Dim>
 Vec<Dim> ReactionForce<Dim>::force(const SolidScene<Dim>& scene) const {
@@ -50,6 +68,7 @@ template class ReactionForce<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<ReactionForce<2>>("reactionForce") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<ReactionForce<3>>("reactionForce");
+const bool described = (reactionForceKeys(), true);
 }
 
 }  // namespace op

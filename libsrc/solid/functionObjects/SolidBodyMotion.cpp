@@ -5,8 +5,26 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& solidBodyMotionKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "solidBodyMotion", "A deformable body's rigid motion: its mass centre and mean rotation (surge, heave, pitch)",
+        {"sphSolidFoam", "fsiCoupled"},
+        {{.name = "<name>/bodies",
+          .type = "list",
+          .fallback = "()",
+          .meaning = "the bodies (solidProperties' bodies); () or absent: every body"}},
+        constructs<SolidBodyMotion<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 RigidMotionFit<Dim> fitRigidMotion(const ParticleSet<Dim>& p, int body) {
@@ -47,7 +65,7 @@ RigidMotionFit<Dim> fitRigidMotion(const ParticleSet<Dim>& p, int body) {
 template <int Dim>
 SolidBodyMotion<Dim>::SolidBodyMotion(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<SolidScene<Dim>>(name, dict, time), fileName_(dict.fileName()) {
-    names_ = dict.getOrDefault<std::vector<std::string>>("bodies", {});
+    names_ = solidBodyMotionKeys().get<std::vector<std::string>>(dict, "<name>/bodies");
 }
 
 template <int Dim>
@@ -99,6 +117,7 @@ template class SolidBodyMotion<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<SolidBodyMotion<2>>("solidBodyMotion") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<SolidBodyMotion<3>>("solidBodyMotion");
+const bool described = (solidBodyMotionKeys(), true);
 }
 
 }  // namespace op

@@ -2,19 +2,44 @@
 
 #include <cmath>
 
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "solid/StressField.hpp"
 #include "solid/constitutive/MaterialState.hpp"
 
 namespace op {
+
+namespace {
+
+// The keys the constructor below reads.
+const KeyReference& stressStrainKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "stressStrain", "The engineering stress-strain curve of a bar between two gauge cross-sections",
+        {"sphSolidFoam", "fsiCoupled"},
+        {{.name = "<name>/axis",
+          .type = "word",
+          .fallback = "x",
+          .choices = {"x", "y", "z"},
+          .meaning = "the bar's axis (z in 3D only)"},
+         {.name = "<name>/gauges",
+          .type = "list",
+          .example = "(0.02 0.08)",
+          .units = "m",
+          .meaning = "two initial coordinates (x0 x1) along the axis, x0 < x1"}},
+        constructs<StressStrain<2>>(), "solidFunctionObject");
+    return reference;
+}
+
+}  // namespace
 
 template <int Dim>
 StressStrain<Dim>::StressStrain(const std::string& name, const Dictionary& dict, const Time& time)
     : FunctionObject<SolidScene<Dim>>(name, dict, time) {
     const std::vector<std::string> axes =
         Dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
-    const std::string axis = dict.getChoice("axis", axes, "x");
+    const std::string axis = stressStrainKeys().choice(dict, "<name>/axis");
+    if (std::find(axes.begin(), axes.end(), axis) == axes.end()) dict.failAt("axis", "z is a 3D axis; in 2D: x or y");
     axis_ = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
-    const auto g = dict.get<std::vector<double>>("gauges");
+    const auto g = stressStrainKeys().get<std::vector<double>>(dict, "<name>/gauges");
     if (g.size() != 2 || !(g[1] > g[0])) dict.failAt("gauges", "two coordinates (x0 x1) with x0 < x1");
     x0_ = g[0];
     x1_ = g[1];
@@ -67,6 +92,7 @@ template class StressStrain<3>;
 namespace {
 const bool registered = FunctionObjectRegistry<SolidScene<2>>::add<StressStrain<2>>("stressStrain") &&
                         FunctionObjectRegistry<SolidScene<3>>::add<StressStrain<3>>("stressStrain");
+const bool described = (stressStrainKeys(), true);
 }
 
 }  // namespace op

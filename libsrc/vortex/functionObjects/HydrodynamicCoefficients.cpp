@@ -4,15 +4,31 @@
 #include <numbers>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 #include "vortex/forces/FourierProjection.hpp"
 
 namespace op::vortex {
 
 namespace {
 
+// The keys the constructor below reads.
+const KeyReference& hydrodynamicCoefficientsKeys() {
+    static const KeyReference& reference =
+        addFunctionObjectKeys("hydrodynamicCoefficients",
+                              "Added mass, damping, a / a_pot, C_D and KC per period of a forced heave or sway, by "
+                              "Fourier projection of the force",
+                              {"vortexPlate"}, {}, constructs<HydrodynamicCoefficients>());
+    return reference;
+}
+
+}  // namespace
+
+namespace {
+
 constexpr double pi = std::numbers::pi;
 
 const bool registered = FunctionObjectRegistry<VortexFlow>::add<HydrodynamicCoefficients>("hydrodynamicCoefficients");
+const bool described = (hydrodynamicCoefficientsKeys(), true);
 
 }  // namespace
 

@@ -3,12 +3,26 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObjectKeys.hpp"
 
 namespace op::vortex {
 
 namespace {
 
+// The keys the constructor below reads.
+const KeyReference& panelPressureKeys() {
+    static const KeyReference& reference = addFunctionObjectKeys(
+        "panelPressure", "The pressure on each panel at each step (the load record sphSolidFoam's loads read)",
+        {"vortexPlate"}, {}, constructs<PanelPressure>());
+    return reference;
+}
+
+}  // namespace
+
+namespace {
+
 const bool registered = FunctionObjectRegistry<VortexFlow>::add<PanelPressure>("panelPressure");
+const bool described = (panelPressureKeys(), true);
 
 }  // namespace
 
