@@ -54,7 +54,8 @@ tutorial_variant(vortexPlate heavingPlate "free heave on a spring" Free -free 10
 set_tests_properties("tutorial: deltaSphFluid/mooredSubmergedBody" "tutorial: vortexPlate/heavingPlate KC sweep"
                      PROPERTIES LABELS "tutorial;validation;long")
 
-# irregularWaves needs 30 peak periods of an irregular sea (258 s on one idle thread): it runs on both cores.
+# irregularWaves needs 30 peak periods of an irregular sea (258 s on one idle thread): it runs on both cores (178 s
+# idle on 2026-12-25).
 set_tests_properties("tutorial: deltaSphFluid/irregularWaves" PROPERTIES PROCESSORS 2)
 set_property(TEST "tutorial: deltaSphFluid/irregularWaves" APPEND PROPERTY ENVIRONMENT "OP_THREADS=2")
 
