@@ -56,7 +56,8 @@ set_tests_properties("tutorial: deltaSphFluid/mooredSubmergedBody" "tutorial: vo
 
 # irregularWaves needs 30 peak periods of an irregular sea (258 s on one idle thread): it runs on both cores (178 s
 # idle on 2026-12-25).
-set_tests_properties("tutorial: deltaSphFluid/irregularWaves" PROPERTIES PROCESSORS 2)
+# A high COST starts it first, while both cores are free (ctest otherwise holds a core idle until the other frees).
+set_tests_properties("tutorial: deltaSphFluid/irregularWaves" PROPERTIES PROCESSORS 2 COST 20000)
 set_property(TEST "tutorial: deltaSphFluid/irregularWaves" APPEND PROPERTY ENVIRONMENT "OP_THREADS=2")
 
 # The wave flume in deep water (kd 2.9, H/L 0.04): issue 17's regular-wave checks at the deep end of its kd range;
