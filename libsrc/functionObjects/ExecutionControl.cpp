@@ -6,10 +6,19 @@
 
 namespace op {
 
+namespace {
+// A function (not a namespace-scope object): the references that list them are built at static initialisation.
+const std::vector<std::string>& modeNames() {
+    static const std::vector<std::string> names{"adjustableRunTime", "none", "outputTime", "runTime", "timeStep",
+                                                "writeTime"};
+    return names;
+}
+}  // namespace
+
 // The keys ExecutionControl reads below (and FunctionObject and FunctionObjectList read: log, enabled, libs), as
 // each function object's reference describes them.
 std::vector<KeyDescription> functionObjectControlKeys() {
-    const std::vector<std::string> modes{"adjustableRunTime", "none", "outputTime", "runTime", "timeStep", "writeTime"};
+    const std::vector<std::string>& modes = modeNames();
     return {
         {.name = "<name>/writeControl",
          .type = "word",
@@ -62,9 +71,8 @@ std::vector<KeyDescription> functionObjectControlKeys() {
 
 ExecutionControl::ExecutionControl(const Dictionary& dict, const std::string& prefix, Mode fallback) : mode_(fallback) {
     const std::string controlKey = prefix + "Control", intervalKey = prefix + "Interval";
-    const std::vector<std::string> names{"adjustableRunTime", "none", "outputTime", "runTime", "timeStep", "writeTime"};
     if (dict.found(controlKey)) {
-        const std::string m = dict.getChoice(controlKey, names);
+        const std::string m = dict.getChoice(controlKey, modeNames());
         if (m == "timeStep") mode_ = Mode::timeStep;
         else if (m == "writeTime" || m == "outputTime") mode_ = Mode::writeTime;
         else if (m == "none") mode_ = Mode::none;

@@ -5,7 +5,7 @@
 // entry as the solver does, so the completeness test (test/unit/reference) sees the keys its constructor asks for.
 //
 //   const KeyReference& probesKeys() {   // in Probes.cpp
-//       static const KeyReference& r = addFunctionObjectKeys("probes", "...", fluidApplications(),
+//       static const KeyReference& r = addFunctionObjectKeys("probes", "...", {"deltaSphFluid", "fsiCoupled"},
 //           {{.name = "<name>/fields", ...}}, constructs<Probes<2>>());
 //       return r;
 //   }

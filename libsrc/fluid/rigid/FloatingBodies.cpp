@@ -209,7 +209,6 @@ const std::string at = "<body>/";
 // A body's settings as constant/rigidBodies gives them; what is absent is computed from the particles.
 template <int Dim>
 struct BodySettings {
-    std::string region;
     std::optional<double> mass, density;
     std::optional<Vec<Dim>> centre, velocity, pretensionOffset;
     std::optional<typename RotationTraits<Dim>::Inertia> inertia;
@@ -228,7 +227,7 @@ BodySettings<Dim> readBodySettings(const Dictionary& d, const Vec<Dim>& gravity,
                                    bool loadFiles) {
     const KeyReference& keys = rigidBodiesKeys();
     BodySettings<Dim> b;
-    b.region = keys.get<std::string>(d, at + "region");
+    (void)keys.get<std::string>(d, at + "region");  // checked by the caller against the case's regions
     if (d.found("mass"))
         b.mass = keys.require<double>(d, at + "mass", greaterThan(0));
     else
