@@ -62,7 +62,7 @@ DeltaSphSolver<Dim>::DeltaSphSolver(FluidScene<Dim> scene, const FluidNumerics& 
     : scene_(std::move(scene)),
       numerics_(numerics),
       cells_(scene_.parameters.supportRadius, periodicBox<Dim>(numerics),
-             numerics.skinFraction * scene_.parameters.supportRadius) {
+             numerics.skinFraction * scene_.parameters.supportRadius, numerics.cellsPerRadius) {
     auto& ps = scene_.particles;
     if (ps.count(ParticleKind::fluid) == 0) throw InputError("the case has no fluid particles (kind fluid)");
     if (ps.count(ParticleKind::solid) + ps.count(ParticleKind::rigid) > 0)
@@ -635,7 +635,8 @@ void DeltaSphSolver<Dim>::describe(std::ostream& os) const {
            << ", free-surface detection by the renormalisation matrix)\n";
     os << "Integrator: " << numerics_.integrator;
     if (numerics_.integrator == "verlet") os << " (Euler step every " << numerics_.eulerEvery << ")";
-    os << "; neighbour search: cell list, skin " << cells_.skin();
+    os << "; neighbour search: cell list, skin " << cells_.skin() << ", " << cells_.cellsPerRadius()
+       << " cells per search radius";
     for (int d = 0; d < Dim; ++d)
         if (numerics_.periodic[d]) os << ", periodic " << "xyz"[d];
     os << "\n";

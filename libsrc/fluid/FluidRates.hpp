@@ -91,7 +91,7 @@ void fluidRates(FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidPara
                         uDotR += (uj[d][j] - us[d]) * rij[d];
                     }
                     const bool inside = (r2 < cut2) & (r2 > 0.0);
-                    const double F = inside ? Kernel::gradFactor(std::sqrt(r2), hh) : 0.0;
+                    const double F = inside ? Kernel::gradFactorSquared(r2, hh) : 0.0;
                     const double FV = F * Vj[j];
                     sDiv += uDotR * FV;  // (u_j - u_i) . grad_i W V_j
                     const double pressure = (pI + pj[j]) * FV;

@@ -238,10 +238,11 @@ const KeyReference& sphSchemesKeys() {
                          .type = "word",
                          .example = "adami",
                          .choices = {"adami", "mdbc", "marrone"},
-                         .meaning = "the wall particles' pressure: adami, extrapolated from the fluid around each (Adami "
-                                    "et al. 2012); from the fluid at each one's mirror image across the face: mdbc, its "
-                                    "density extrapolated back with the gradient (English et al. 2022, DualSPHysics' "
-                                    "mDBC), marrone, its pressure plus the hydrostatic part (Marrone et al. 2011)"},
+                         .meaning =
+                             "the wall particles' pressure: adami, extrapolated from the fluid around each (Adami "
+                             "et al. 2012); from the fluid at each one's mirror image across the face: mdbc, its "
+                             "density extrapolated back with the gradient (English et al. 2022, DualSPHysics' "
+                             "mDBC), marrone, its pressure plus the hydrostatic part (Marrone et al. 2011)"},
                         {.name = "boundary/slip",
                          .type = "word",
                          .fallback = "noSlip",
@@ -286,6 +287,18 @@ const KeyReference& sphSchemesKeys() {
                          .meaning =
                              "the lists' extra reach as a fraction of the support radius (rebuilt when a particle "
                              "has moved half of it)"},
+                        {.name = "neighbourSearch/cellsPerRadius",
+                         .type = "integer",
+                         .example = "2",
+                         .range = between(1, 4),
+                         .meaning =
+                             "cells across one support radius (plus skin), as DualSPHysics' CellMode: smaller cells "
+                             "fit the searched block closer to the support, so the pair loops test fewer "
+                             "candidates, at more loop overhead per row of cells. Absent: 2 where a support-wide "
+                             "cell holds 32 particles or more ((support / dx)^dimension: the Gaussian kernel in "
+                             "3D, 1.4 times faster there), else 1 (2D, and Wendland's 2h in 3D, where 2 is slower: "
+                             "test/benchmarks/README.md)",
+                         .optional = true},
                         {.name = "shifting", .type = "dictionary", .meaning = "particle shifting", .optional = true},
                         {.name = "shifting/type",
                          .type = "word",
@@ -314,7 +327,7 @@ const KeyReference& sphSchemesKeys() {
                     [](const Dictionary& d) {
                         FluidParameters p;
                         FluidNumerics num;
-                        readSphSchemes(d, 0.01, p, num);
+                        readSphSchemes(d, 0.01, 2, p, num);
                     },
             });
     return reference;
@@ -402,7 +415,7 @@ void readFluidProperties(const Dictionary& fp, double gMag, FluidParameters& p, 
     }
 }
 
-void readSphSchemes(const Dictionary& sc, double dx, FluidParameters& p, FluidNumerics& num) {
+void readSphSchemes(const Dictionary& sc, double dx, int dimension, FluidParameters& p, FluidNumerics& num) {
     const KeyReference& keys = sphSchemesKeys();
     const Dictionary& kernel = keys.subDict(sc, "kernel");
     p.kernel = keys.choice(kernel, "kernel/type");
@@ -452,8 +465,12 @@ void readSphSchemes(const Dictionary& sc, double dx, FluidParameters& p, FluidNu
     const Dictionary& ti = keys.subDict(sc, "timeIntegration");
     num.integrator = keys.choice(ti, "timeIntegration/type");
     if (num.integrator == "verlet") num.eulerEvery = keys.get<int>(ti, "timeIntegration/eulerEvery");
-    if (const Dictionary* ns = keys.subDictPtr(sc, "neighbourSearch"))
+    // Sub-cells pay where a support-wide cell holds many particles (benchmarked: test/benchmarks/README.md).
+    num.cellsPerRadius = std::pow(p.supportRadius / dx, dimension) >= 32.0 ? 2 : 1;
+    if (const Dictionary* ns = keys.subDictPtr(sc, "neighbourSearch")) {
         num.skinFraction = keys.get<double>(*ns, "neighbourSearch/skin");
+        num.cellsPerRadius = keys.getOr<int>(*ns, "neighbourSearch/cellsPerRadius", num.cellsPerRadius, between(1, 4));
+    }
     if (const Dictionary* sh = keys.subDictPtr(sc, "shifting")) {
         num.shifting.enabled = keys.choice(*sh, "shifting/type") == "deltaPlus";
         num.shifting.R = keys.get<double>(*sh, "shifting/R");
@@ -469,7 +486,7 @@ FluidNumerics readFluidSettings(const FluidCaseDictionaries& dicts, double dx, F
     p.dx = dx;
     scene.gravity = readGravity<Dim>(dicts.g);
     readFluidProperties<Dim>(dicts.fluidProperties, scene.gravity.norm(), p, num);
-    readSphSchemes(dicts.sphSchemes, dx, p, num);
+    readSphSchemes(dicts.sphSchemes, dx, Dim, p, num);
     return num;
 }
 

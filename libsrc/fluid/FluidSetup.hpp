@@ -21,6 +21,7 @@ struct FluidNumerics {
     bool energyBudget = false;
     int eulerEvery = 40;  // Verlet: every n-th step is an Euler step
     double skinFraction = 0.1;
+    int cellsPerRadius = 1;  // sphSchemes' neighbourSearch/cellsPerRadius
     bool hydrostaticInit = false;
     double freeSurfaceLevel = 0;  // NaN-free: 0 means "the top of the fluid"
     bool hasDomain = false;
@@ -44,7 +45,7 @@ template <int Dim>
 Vec<Dim> readGravity(const Dictionary& g);
 template <int Dim>
 void readFluidProperties(const Dictionary& fp, double gMag, FluidParameters& p, FluidNumerics& num);
-void readSphSchemes(const Dictionary& sc, double dx, FluidParameters& p, FluidNumerics& num);
+void readSphSchemes(const Dictionary& sc, double dx, int dimension, FluidParameters& p, FluidNumerics& num);
 
 // Fills scene.parameters and scene.gravity from the dictionaries; dx is the particle spacing of the case
 // (constant/particles/particleInfo). Returns the numerical choices that are not per-pair parameters.

@@ -16,23 +16,63 @@ template <int Dim, class Kernel>
 void renormalisedDensityGradient(const FluidFields<Dim>& f, const CellList<Dim>& cells, const FluidParameters& par,
                                  std::array<std::vector<double>, Dim>& gradRho) {
     const double h = par.h;
+    const double rc2 = cells.searchRadius() * cells.searchRadius();
     const std::ptrdiff_t b = static_cast<std::ptrdiff_t>(f.fluidBegin), e = static_cast<std::ptrdiff_t>(f.fluidEnd);
     for (auto& g : gradRho) g.assign(f.fluidEnd, 0.0);
+    std::array<const double*, Dim> x;
+    for (int d = 0; d < Dim; ++d) x[d] = f.x[d];
+    const double *rho = f.rho, *Vc = f.Vc;
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = b; i < e; ++i) {
-        Eigen::Matrix<double, Dim, Dim> Linv = Eigen::Matrix<double, Dim, Dim>::Zero();
-        Vec<Dim> g = Vec<Dim>::Zero();
-        const double rhoi = f.rho[i];
-        cells.forEachNeighbour(static_cast<std::size_t>(i), ParticleKind::fluid,
-                               [&](std::size_t j, const Vec<Dim>& rij, double r2) {
-                                   const double Vj = f.Vc[j];
-                                   const Vec<Dim> gradW = (Kernel::gradFactor(std::sqrt(r2), h) * Vj) * rij;
-                                   Linv.noalias() -= rij * gradW.transpose();  // r_ji (x) grad_i W V_j
-                                   g += (f.rho[j] - rhoi) * gradW;
-                               });
+    for (std::ptrdiff_t ii = b; ii < e; ++ii) {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        std::array<double, Dim> xi;
+        for (int d = 0; d < Dim; ++d) xi[d] = x[d][i];
+        // L^-1 (row-major, Dim x Dim) and the unrenormalised gradient, summed over the contiguous candidate ranges
+        // of the cell-sorted arrays and masked by distance, as in fluidRates, so the loop vectorises.
+        double L[Dim * Dim] = {}, g[Dim] = {};
+        cells.forEachCandidateRange(
+            i, ParticleKind::fluid, [&](std::size_t jb, std::size_t je, const std::array<double, Dim>& shift) {
+                const double* __restrict xj[Dim];
+                double xs[Dim];
+                for (int d = 0; d < Dim; ++d) xj[d] = x[d], xs[d] = xi[d] - shift[d];
+                const double* __restrict rhoj = rho;
+                const double* __restrict Vj = Vc;
+                const double rhoI = rho[i], cut2 = rc2, hh = h;
+                double s00 = 0, s01 = 0, s02 = 0, s10 = 0, s11 = 0, s12 = 0, s20 = 0, s21 = 0, s22 = 0;
+                double g0 = 0, g1 = 0, g2 = 0;
+#pragma omp simd reduction(+ : s00, s01, s02, s10, s11, s12, s20, s21, s22, g0, g1, g2)
+                for (std::size_t j = jb; j < je; ++j) {
+                    double rij[Dim] = {}, r2 = 0;
+                    for (int d = 0; d < Dim; ++d) {
+                        rij[d] = xs[d] - xj[d][j];
+                        r2 += rij[d] * rij[d];
+                    }
+                    const bool inside = (r2 < cut2) & (r2 > 0.0);
+                    const double FV = inside ? Kernel::gradFactorSquared(r2, hh) * Vj[j] : 0.0;
+                    // grad_i W V_j = FV r_ij; r_ji (x) grad_i W V_j = -FV r_ij (x) r_ij
+                    const double c0 = FV * rij[0], c1 = FV * rij[1];
+                    s00 -= rij[0] * c0, s01 -= rij[0] * c1, s10 -= rij[1] * c0, s11 -= rij[1] * c1;
+                    const double dRho = rhoj[j] - rhoI;
+                    g0 += dRho * c0, g1 += dRho * c1;
+                    if constexpr (Dim == 3) {
+                        const double c2 = FV * rij[2];
+                        s02 -= rij[0] * c2, s12 -= rij[1] * c2;
+                        s20 -= rij[2] * c0, s21 -= rij[2] * c1, s22 -= rij[2] * c2;
+                        g2 += dRho * c2;
+                    }
+                }
+                L[0] += s00, L[1] += s01, L[Dim] += s10, L[Dim + 1] += s11;
+                g[0] += g0, g[1] += g1;
+                if constexpr (Dim == 3) {
+                    L[2] += s02, L[5] += s12, L[6] += s20, L[7] += s21, L[8] += s22;
+                    g[2] += g2;
+                }
+            });
+        const Eigen::Map<const Eigen::Matrix<double, Dim, Dim, Eigen::RowMajor>> Linv(L);
+        const Eigen::Map<const Vec<Dim>> gSum(g);
         const double det = Linv.determinant();
-        Vec<Dim> grad = g;
-        if (std::abs(det) > 1e-3) grad = Linv.inverse() * g;
+        Vec<Dim> grad = gSum;
+        if (std::abs(det) > 1e-3) grad = Linv.inverse() * gSum;
         for (int d = 0; d < Dim; ++d) gradRho[d][i] = grad[d];
     }
 }

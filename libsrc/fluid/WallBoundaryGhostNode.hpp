@@ -36,35 +36,18 @@ namespace op {
 template <int Dim, class F>
 void forEachFluidAround(const CellList<Dim>& cells, const std::array<const double*, Dim>& xs, const Vec<Dim>& x,
                         F&& fn) {
-    std::array<int, Dim> c;
-    for (int d = 0; d < Dim; ++d) {
-        c[d] = static_cast<int>(std::floor((x[d] - cells.cellOrigin(d)) / cells.cellSize(d)));
-        c[d] = std::clamp(c[d], 0, cells.cellCount(d) - 1);
-    }
     const double rc2 = cells.searchRadius() * cells.searchRadius();
-    constexpr int rows = Dim == 2 ? 3 : 9;
-    for (int o = 0; o < rows; ++o) {
-        std::array<int, Dim> k = c;
-        bool inside = true;
-        int rest = o;
-        for (int d = 1; d < Dim; ++d) {
-            k[d] += rest % 3 - 1, rest /= 3;
-            inside = inside && k[d] >= 0 && k[d] < cells.cellCount(d);
-        }
-        if (!inside) continue;
-        std::size_t row = 0;
-        for (int d = Dim - 1; d >= 1; --d) row = row * static_cast<std::size_t>(cells.cellCount(d)) + k[d];
-        row *= static_cast<std::size_t>(cells.cellCount(0));
-        const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, cells.cellCount(0) - 1);
-        const std::size_t b = cells.cellBegin(ParticleKind::fluid, row + x0);
-        const std::size_t e = cells.cellEnd(ParticleKind::fluid, row + x1);
-        for (std::size_t j = b; j < e; ++j) {
-            Vec<Dim> r;
-            for (int d = 0; d < Dim; ++d) r[d] = x[d] - xs[d][j];
-            const double r2 = r.squaredNorm();
-            if (r2 < rc2) fn(j, r, r2);
-        }
-    }
+    std::array<double, Dim> point;
+    for (int d = 0; d < Dim; ++d) point[d] = x[d];
+    cells.forEachCandidateRangeNear(point, ParticleKind::fluid,
+                                    [&](std::size_t b, std::size_t e, const std::array<double, Dim>&) {
+                                        for (std::size_t j = b; j < e; ++j) {
+                                            Vec<Dim> r;
+                                            for (int d = 0; d < Dim; ++d) r[d] = x[d] - xs[d][j];
+                                            const double r2 = r.squaredNorm();
+                                            if (r2 < rc2) fn(j, r, r2);
+                                        }
+                                    });
 }
 
 template <int Dim, class Kernel, WallModel Model>

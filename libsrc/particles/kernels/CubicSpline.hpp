@@ -40,6 +40,8 @@ struct CubicSpline {
         return s * (outer + isInner * (inner - outer));
     }
 
+    static double gradFactorSquared(double r2, double h) { return gradFactor(std::sqrt(r2), h); }
+
 private:
     static double hPow(double h) { return Dim == 2 ? h * h : h * h * h; }
 };

@@ -31,6 +31,13 @@ struct RenormalisedGaussian {
         return -2.0 * vectorisableExp(-q * q) / (norm * hPow(h) * h * h);
     }
 
+    // The same from r^2 (pair loops have r^2): q^2 = r^2 / h^2 needs no square root, and 1 / h^2 is loop-invariant.
+    static double gradFactorSquared(double r2, double h) {
+        const double q2 = r2 * (1.0 / (h * h));
+        if (q2 >= 9.0) return 0.0;
+        return -2.0 * vectorisableExp(-q2) / (norm * hPow(h) * h * h);
+    }
+
     // exp(-9), the value at the cut-off, and the normalisation times h^Dim (literals so that they fold into the
     // pair loop; the unit tests recompute both from std::exp and std::erf).
     static constexpr double c0 = 1.2340980408667956e-4;

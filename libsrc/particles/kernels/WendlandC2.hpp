@@ -1,6 +1,7 @@
 #pragma once
 // Wendland C2 kernel, support 2h: W = sigma (1 - q/2)^4 (2q + 1). Positive Fourier transform, so no pairing
 // instability however many neighbours; the default for the SPH solvers.
+#include <cmath>
 #include <numbers>
 
 namespace op {
@@ -24,11 +25,13 @@ struct WendlandC2 {
 
     // (dW/dr)/r: d/dq[(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3, so the 1/q cancels exactly.
     static double gradFactor(double r, double h) {
-        const double q = r / h;
+        const double q = r * (1.0 / h);  // 1/h is loop-invariant in a pair loop: a multiply instead of a divide
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
         return -5.0 * sigma / (hPow(h) * h * h) * t * t * t;
     }
+
+    static double gradFactorSquared(double r2, double h) { return gradFactor(std::sqrt(r2), h); }
 
 private:
     static double hPow(double h) { return Dim == 2 ? h * h : h * h * h; }

@@ -23,13 +23,16 @@ const char* axisName(int d) {
 }  // namespace
 
 template <int Dim>
-CellList<Dim>::CellList(double searchRadius, const PeriodicBox<Dim>& box, double skin)
-    : rc_(searchRadius), rc2_(searchRadius * searchRadius), skin_(skin), box_(box) {
+CellList<Dim>::CellList(double searchRadius, const PeriodicBox<Dim>& box, double skin, int cellsPerRadius)
+    : rc_(searchRadius), rc2_(searchRadius * searchRadius), cellsPerRadius_(cellsPerRadius), skin_(skin), box_(box) {
     if (!(searchRadius > 0.0) || !std::isfinite(searchRadius))
         throw InputError("the neighbour search radius must be positive, got " + std::to_string(searchRadius));
     if (!(skin >= 0.0) || !std::isfinite(skin))
         throw InputError("the neighbour list skin must not be negative, got " + std::to_string(skin));
-    const double minCell = (rc_ + skin_) * (1.0 + cellMargin);
+    if (cellsPerRadius < 1 || cellsPerRadius > 8)
+        throw InputError("the cells per neighbour search radius must be 1 to 8, got " + std::to_string(cellsPerRadius));
+    const double minCell = (rc_ + skin_) * (1.0 + cellMargin) / cellsPerRadius_;
+    const int minCells = 2 * cellsPerRadius_ + 1;
     for (int d = 0; d < Dim; ++d) {
         const PeriodicAxis& a = box_.axes[d];
         if (!a.periodic) continue;
@@ -40,10 +43,12 @@ CellList<Dim>::CellList(double searchRadius, const PeriodicBox<Dim>& box, double
             throw InputError(msg.str());
         }
         const double n = std::floor(L / minCell);
-        if (n < 3.0) {
+        if (n < minCells) {
+            const double radii = static_cast<double>(minCells) / cellsPerRadius_;
             std::ostringstream msg;
             msg << "the periodic box is too small for the kernel support: along " << axisName(d) << " its length " << L
-                << " must be at least three support radii (3 x " << rc_ + skin_ << " = " << 3.0 * (rc_ + skin_) << ")";
+                << " must be at least " << radii << " support radii (" << radii << " x " << rc_ + skin_ << " = "
+                << radii * (rc_ + skin_) << ")";
             throw InputError(msg.str());
         }
         if (n > static_cast<double>(std::numeric_limits<int>::max() / 4)) {
@@ -88,7 +93,7 @@ void CellList<Dim>::setUpGrid(const ParticleSet<Dim>& set) {
 
     // Non-periodic axes span the particles; the total cell count is capped at a few per particle so that one
     // stray particle far away cannot exhaust memory (coarser cells stay correct, only slower).
-    const double minCell = (rc_ + skin_) * (1.0 + cellMargin);
+    const double minCell = (rc_ + skin_) * (1.0 + cellMargin) / cellsPerRadius_;
     std::array<double, Dim> count;
     for (int d = 0; d < Dim; ++d) {
         if (period_[d] > 0.0) {

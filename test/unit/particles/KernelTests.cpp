@@ -71,6 +71,18 @@ void checkKernel() {
         CHECK(K::gradFactor(1e-9 * h, h) == Approx(g0).epsilon(1e-7));
     }
 
+    SECTION("gradFactorSquared(r^2) is gradFactor(r) to rounding, zero beyond the support") {
+        for (int s = 0; s <= 600; ++s) {
+            const double r = 1.5 * support * s / 600.0;
+            INFO("r/h = " << r / h);
+            const double g = K::gradFactor(r, h), g2 = K::gradFactorSquared(r * r, h);
+            if (r >= support * (1 + 1e-12))
+                CHECK(g2 == 0.0);
+            else if (r < support * (1 - 1e-12))
+                CHECK(std::abs(g2 - g) <= 1e-13 * std::abs(K::gradFactor(0.0, h)));
+        }
+    }
+
     SECTION("partition of unity on a lattice with h/dx 1.3 to 1.5") {
         for (double ratio : {1.3, 1.33, 1.4, 1.5}) {
             const double dx = h / ratio;

@@ -180,13 +180,14 @@ void checkSorted(const op::CellList<Dim>& cells, const op::ParticleSet<Dim>& s, 
         }
         CHECK(next == s.kindEnd(kind));
     }
-    for (int d = 0; d < Dim; ++d) CHECK(cells.cellSize(d) >= cells.searchRadius());
+    for (int d = 0; d < Dim; ++d) CHECK(cells.cellSize(d) * cells.cellsPerRadius() >= cells.searchRadius());
 }
 
 template <int Dim>
-void compareWithBruteForce(std::vector<op::Vec<Dim>> x, double rc, const op::PeriodicBox<Dim>& box, int nKinds) {
+void compareWithBruteForceAt(std::vector<op::Vec<Dim>> x, double rc, const op::PeriodicBox<Dim>& box, int nKinds,
+                             int cellsPerRadius) {
     auto set = makeSet<Dim>(x, nKinds);
-    op::CellList<Dim> cells(rc, box);
+    op::CellList<Dim> cells(rc, box, 0.0, cellsPerRadius);
     cells.sortParticles(set);
     checkSorted(cells, set, x.size(), box, nKinds);
     const auto expected = bruteForce(set, rc, box);
@@ -197,6 +198,15 @@ void compareWithBruteForce(std::vector<op::Vec<Dim>> x, double rc, const op::Per
         const auto ofKind = bruteForce(set, rc, box, k);
         CHECK(cellListPairs(cells, set, box, k) == ofKind);
         CHECK(candidateRangePairs(cells, set, box, k) == ofKind);
+    }
+}
+
+// With 1, 2 and 3 cells per search radius.
+template <int Dim>
+void compareWithBruteForce(std::vector<op::Vec<Dim>> x, double rc, const op::PeriodicBox<Dim>& box, int nKinds) {
+    for (int k = 1; k <= 3; ++k) {
+        INFO("cells per search radius " << k);
+        compareWithBruteForceAt<Dim>(x, rc, box, nKinds, k);
     }
 }
 
@@ -301,23 +311,34 @@ TEST_CASE("cell list with a stray particle far away caps its cells and stays exa
 }
 
 TEST_CASE("cell list rebuilds after motion and tolerates motion within the skin", "[neighbours]") {
+    // The contract: between sorts each particle moves by less than skin / 2 (the solvers re-sort beyond that).
     const double rc = 0.08, skin = 0.02;
     const auto box = periodicOn<2>({0}, 0.0, 1.0);
-    auto set = makeSet<2>(randomPoints<2>(1500, 0.0, 1.0, 10), 2);
-    op::CellList<2> cells(rc, box, skin);
-    cells.sortParticles(set);
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-0.5 * skin * 0.99 / std::sqrt(2.0), 0.5 * skin * 0.99 / std::sqrt(2.0));
-    for (int step = 0; step < 3; ++step) {
-        for (std::size_t i = 0; i < set.size(); ++i)
-            for (int d = 0; d < 2; ++d) set.x(d)[i] += u(rng);  // some cross the periodic ends, unwrapped
-        CHECK(cellListPairs(cells, set, box) == bruteForce(set, rc, box));
-    }
-    for (int step = 0; step < 3; ++step) {
-        for (std::size_t i = 0; i < set.size(); ++i)
-            for (int d = 0; d < 2; ++d) set.x(d)[i] += 10 * u(rng);
+    for (int k = 1; k <= 3; ++k) {
+        INFO("cells per search radius " << k);
+        auto set = makeSet<2>(randomPoints<2>(1500, 0.0, 1.0, 10), 2);
+        op::CellList<2> cells(rc, box, skin, k);
         cells.sortParticles(set);
-        CHECK(cellListPairs(cells, set, box) == bruteForce(set, rc, box));
+        std::mt19937_64 rng(11);
+        std::uniform_real_distribution<double> angle(0.0, 2.0 * std::acos(-1.0));
+        std::vector<op::Vec2> x0(set.size());
+        for (std::size_t i = 0; i < set.size(); ++i) x0[i] = op::Vec2(set.x(0)[i], set.x(1)[i]);
+        // in three steps to 0.99 skin / 2 from where it was sorted, in a random direction
+        for (int step = 1; step <= 3; ++step) {
+            for (std::size_t i = 0; i < set.size(); ++i) {
+                const double a = angle(rng), r = 0.99 * 0.5 * skin * step / 3.0;
+                set.x(0)[i] = x0[i][0] + r * std::cos(a);  // some cross the periodic ends, unwrapped
+                set.x(1)[i] = x0[i][1] + r * std::sin(a);
+            }
+            CHECK(cellListPairs(cells, set, box) == bruteForce(set, rc, box));
+        }
+        std::uniform_real_distribution<double> u(-5 * skin, 5 * skin);
+        for (int step = 0; step < 3; ++step) {
+            for (std::size_t i = 0; i < set.size(); ++i)
+                for (int d = 0; d < 2; ++d) set.x(d)[i] += u(rng);
+            cells.sortParticles(set);
+            CHECK(cellListPairs(cells, set, box) == bruteForce(set, rc, box));
+        }
     }
 }
 
