@@ -61,7 +61,7 @@ set_tests_properties("tutorial: deltaSphFluid/irregularWaves" PROPERTIES PROCESS
 set_property(TEST "tutorial: deltaSphFluid/irregularWaves" APPEND PROPERTY ENVIRONMENT "OP_THREADS=2")
 
 # damBreakImpact's ctest runs H/dx = 40 (the coarsest resolution that meets the P1 criteria its validate asserts;
-# 114 s on one thread, 115 s in the CI rehearsal of 2026-12-25): a high COST starts it early, beside irregularWaves' pair of threads.
+# 78-80 s on one thread on 2026-12-25): a high COST starts it early, beside irregularWaves' pair of threads.
 set_tests_properties("tutorial: deltaSphFluid/damBreakImpact" PROPERTIES COST 10000)
 
 # The wave flume in deep water (kd 2.9, H/L 0.04): issue 17's regular-wave checks at the deep end of its kd range;
