@@ -242,20 +242,26 @@ void CellList<Dim>::visitNear(std::size_t i, const std::array<double, Dim>& poin
         if (q1 < q0) return;
         if (period_[0] == 0.0) {
             const int a = std::max(q0, 0), b = std::min(q1, nx - 1);
-            if (a <= b) visitRange<Mode>(i, S[rowBase + a], S[rowBase + b + 1], x, point, shift, rc2_, f);
+            if (a <= b)
+                visitRange<Mode>(i, S[rowBase + static_cast<std::size_t>(a)],
+                                 S[rowBase + static_cast<std::size_t>(b) + 1], x, point, shift, rc2_, f);
             return;
         }
         // Periodic x: at most two pieces (the stencil, 2k + 1 cells, is never longer than the period).
         if (q0 < 0) {
             shift[0] = -period_[0];
-            visitRange<Mode>(i, S[rowBase + q0 + nx], S[rowBase + std::min(q1, -1) + nx + 1], x, point, shift, rc2_, f);
+            const auto a = static_cast<std::size_t>(q0 + nx), b = static_cast<std::size_t>(std::min(q1, -1) + nx);
+            visitRange<Mode>(i, S[rowBase + a], S[rowBase + b + 1], x, point, shift, rc2_, f);
             shift[0] = 0.0;
         }
         const int a = std::max(q0, 0), b = std::min(q1, nx - 1);
-        if (a <= b) visitRange<Mode>(i, S[rowBase + a], S[rowBase + b + 1], x, point, shift, rc2_, f);
+        if (a <= b)
+            visitRange<Mode>(i, S[rowBase + static_cast<std::size_t>(a)], S[rowBase + static_cast<std::size_t>(b) + 1],
+                             x, point, shift, rc2_, f);
         if (q1 >= nx) {
             shift[0] = period_[0];
-            visitRange<Mode>(i, S[rowBase + std::max(q0, nx) - nx], S[rowBase + q1 - nx + 1], x, point, shift, rc2_, f);
+            const auto a = static_cast<std::size_t>(std::max(q0, nx) - nx), b = static_cast<std::size_t>(q1 - nx);
+            visitRange<Mode>(i, S[rowBase + a], S[rowBase + b + 1], x, point, shift, rc2_, f);
         }
     };
 

@@ -199,6 +199,45 @@ void compareWithBruteForceAt(std::vector<op::Vec<Dim>> x, double rc, const op::P
         CHECK(cellListPairs(cells, set, box, k) == ofKind);
         CHECK(candidateRangePairs(cells, set, box, k) == ofKind);
     }
+    // Points that are no particle (probes, ghost nodes), some outside the particles' extent: the candidate ranges
+    // near each hold every particle within rc of it (minimum image), each once.
+    std::mt19937_64 rng(77);
+    for (int q = 0; q < 200; ++q) {
+        std::array<double, Dim> point;
+        for (int d = 0; d < Dim; ++d) {
+            const double lo = box.periodic(d) ? box.axes[d].lo : cells.cellOrigin(d);
+            const double len = box.periodic(d) ? box.axes[d].length() : cells.cellCount(d) * cells.cellSize(d);
+            point[d] = std::uniform_real_distribution<double>(lo - 0.1 * len, lo + 1.1 * len)(rng);
+        }
+        std::multiset<std::int64_t> found;
+        std::set<std::int64_t> inside, reach;  // within rc (1 -+ 1e-12): rounding at rc may go either way
+        for (int k = 0; k < nKinds; ++k) {
+            cells.forEachCandidateRangeNear(point, static_cast<op::ParticleKind>(k),
+                                            [&](std::size_t b, std::size_t e, const std::array<double, Dim>& shift) {
+                                                for (std::size_t j = b; j < e; ++j) {
+                                                    CHECK(set.kinds()[j] == k);
+                                                    double r2 = 0;
+                                                    for (int d = 0; d < Dim; ++d) {
+                                                        const double r = (point[d] - set.x(d)[j]) - shift[d];
+                                                        r2 += r * r;
+                                                    }
+                                                    if (r2 < rc * rc) found.insert(set.ids()[j]);
+                                                }
+                                            });
+        }
+        for (std::size_t j = 0; j < set.size(); ++j) {
+            double r2 = 0;
+            for (int d = 0; d < Dim; ++d) {
+                double r = point[d] - set.x(d)[j];
+                if (box.periodic(d)) r -= box.axes[d].length() * std::round(r / box.axes[d].length());
+                r2 += r * r;
+            }
+            if (r2 < rc * rc * (1 - 1e-12)) inside.insert(set.ids()[j]);
+            if (r2 < rc * rc * (1 + 1e-12)) reach.insert(set.ids()[j]);
+        }
+        for (const auto id : inside) CHECK(found.count(id) == 1);
+        for (const auto id : found) CHECK((reach.count(id) == 1 && found.count(id) == 1));
+    }
 }
 
 // With 1, 2 and 3 cells per search radius.
