@@ -1,6 +1,7 @@
 #include "functionObjects/ExecutionControl.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "functionObjects/FunctionObjectKeys.hpp"
 
@@ -83,6 +84,10 @@ ExecutionControl::ExecutionControl(const Dictionary& dict, const std::string& pr
     else if (dict.found(intervalKey)) dict.markUsed(intervalKey);
     timeStart_ = dict.getOrDefault<double>("timeStart", timeStart_);
     timeEnd_ = dict.getOrDefault<double>("timeEnd", timeEnd_);
+    // An empty window would leave the object silent for the whole run.
+    if (dict.found("timeEnd") && !(timeEnd_ >= timeStart_))
+        dict.failAt("timeEnd", "timeEnd " + std::to_string(timeEnd_) + " is before timeStart " +
+                                   std::to_string(timeStart_) + ": the object would never act");
 }
 
 bool ExecutionControl::due(const Time& time) {

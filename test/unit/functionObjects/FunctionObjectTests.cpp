@@ -67,6 +67,13 @@ TEST_CASE("function object dictionaries are checked before the run", "[functionO
     op::Time t2(unknown);
     CHECK_THROWS_WITH((op::FunctionObjectList<op::ParticleSet<2>>(t2, true)),
                       Catch::Contains("probez") && Catch::Contains("fieldStatistics") && Catch::Contains(":9:"));
+    // A window that ends before it starts would leave the object silent for the whole run.
+    const auto backwards = caseWith("backwards",
+                                    "  stats\n  {\n    type fieldStatistics;\n    fields (p);\n    timeStart 0.5;\n"
+                                    "    timeEnd 0.25;\n  }\n");
+    op::Time t4(backwards);
+    CHECK_THROWS_WITH((op::FunctionObjectList<op::ParticleSet<2>>(t4, true)),
+                      Catch::Contains("timeEnd") && Catch::Contains("before timeStart") && Catch::Contains(":12:"));
     // -noFunctionObjects: nothing is built, nothing runs.
     op::Time t3(unknown);
     CHECK(op::FunctionObjectList<op::ParticleSet<2>>(t3, false).size() == 0);
