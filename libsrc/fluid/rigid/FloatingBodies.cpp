@@ -9,6 +9,7 @@
 #include "core/Error.hpp"
 #include "core/dictionary/Dictionary.hpp"
 #include "core/dictionary/KeyReference.hpp"
+#include "fluid/rigid/InertiaTensor.hpp"
 #include "fluid/rigid/MooringLine.hpp"
 
 namespace op {
@@ -56,8 +57,9 @@ const KeyReference& rigidBodiesKeys() {
              .example = "0.05",
              .units = "kg m^2",
              .meaning = "about the centre of mass: a scalar in 2D (per metre of span), a tensor (xx xy xz yx ... zz) "
-                        "in 3D; default: the particles' own, each a cube of its volume (a solid block's continuum "
-                        "value)",
+                        "in 3D, symmetric, positive definite, its principal moments I1 + I2 >= I3 (refused "
+                        "otherwise); default: the particles' own, each a cube of its volume (a solid block's "
+                        "continuum value)",
              .optional = true},
             {.name = "<body>/velocity",
              .type = "vector",
@@ -247,6 +249,7 @@ BodySettings<Dim> readBodySettings(const Dictionary& d, const Vec<Dim>& gravity,
     } else if (d.found("inertia")) {
         (void)keys.key(at + "inertia");
         b.inertia = d.get<Eigen::Matrix3d>("inertia");
+        requirePhysicalInertia(d, "inertia", *b.inertia);
     }
     b.velocity = optionalKey<Vec<Dim>>(keys, d, at + "velocity", zero, {});
     b.fixed = keys.get<bool>(d, at + "fixed");
