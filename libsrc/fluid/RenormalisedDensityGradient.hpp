@@ -29,7 +29,7 @@ void renormalisedDensityGradient(const FluidFields<Dim>& f, const CellList<Dim>&
         for (int d = 0; d < Dim; ++d) xi[d] = x[d][i];
         // L^-1 (row-major, Dim x Dim) and the unrenormalised gradient, summed over the contiguous candidate ranges
         // of the cell-sorted arrays and masked by distance, as in fluidRates, so the loop vectorises.
-        double L[Dim * Dim] = {}, g[Dim] = {};
+        double LinvSum[Dim * Dim] = {}, g[Dim] = {};
         cells.forEachCandidateRange(
             i, ParticleKind::fluid, [&](std::size_t jb, std::size_t je, const std::array<double, Dim>& shift) {
                 const double* __restrict xj[Dim];
@@ -61,14 +61,14 @@ void renormalisedDensityGradient(const FluidFields<Dim>& f, const CellList<Dim>&
                         g2 += dRho * c2;
                     }
                 }
-                L[0] += s00, L[1] += s01, L[Dim] += s10, L[Dim + 1] += s11;
+                LinvSum[0] += s00, LinvSum[1] += s01, LinvSum[Dim] += s10, LinvSum[Dim + 1] += s11;
                 g[0] += g0, g[1] += g1;
                 if constexpr (Dim == 3) {
-                    L[2] += s02, L[5] += s12, L[6] += s20, L[7] += s21, L[8] += s22;
+                    LinvSum[2] += s02, LinvSum[5] += s12, LinvSum[6] += s20, LinvSum[7] += s21, LinvSum[8] += s22;
                     g[2] += g2;
                 }
             });
-        const Eigen::Map<const Eigen::Matrix<double, Dim, Dim, Eigen::RowMajor>> Linv(L);
+        const Eigen::Map<const Eigen::Matrix<double, Dim, Dim, Eigen::RowMajor>> Linv(LinvSum);
         const Eigen::Map<const Vec<Dim>> gSum(g);
         const double det = Linv.determinant();
         Vec<Dim> grad = gSum;

@@ -25,7 +25,7 @@ struct WendlandC2 {
 
     // (dW/dr)/r: d/dq[(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3, so the 1/q cancels exactly.
     static double gradFactor(double r, double h) {
-        const double q = r * (1.0 / h);  // 1/h is loop-invariant in a pair loop: a multiply instead of a divide
+        const double q = r / h;
         if (q >= 2.0) return 0.0;
         const double t = 1.0 - 0.5 * q;
         return -5.0 * sigma / (hPow(h) * h * h) * t * t * t;
